@@ -15,6 +15,8 @@
 #include "command.h"
 #include "map_source.h"
 #include "sgrl/subgoal_graph.h"
+#include "sgrl/subgoal_hierarchy.h"
+#include "sgrl/two_level_subgoal_graph.h"
 
 namespace sgrl::cli {
 namespace {
@@ -25,6 +27,7 @@ struct PathOptions {
   bool json = false;
   bool noAlert = false;
   int snapRadius = kDefaultSnapRadius;
+  std::string graph = "simple";
 };
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
@@ -49,7 +52,16 @@ std::optional<Vec2> parsePoint(const std::string& text) {
 
 nlohmann::json cellJson(Cell c) { return nlohmann::json::array({c.x, c.y}); }
 
+template <class Graph, class Workspace>
+int answer(const PathOptions& options, const MapSource& source, const Grid& planning, Vec2 from, Vec2 to,
+           nlohmann::json& report);
+const char* kindName(const SubgoalGraph&);
+const char* kindName(const TwoLevelSubgoalGraph&);
+const char* kindName(const SubgoalHierarchy& graph);
+
 int run(const PathOptions& options) {
+  if (options.graph != "simple" && options.graph != "two-level" && options.graph != "hierarchy")
+    return badInput("--graph '" + options.graph + "' is not valid; expected simple, two-level or hierarchy");
   const auto from = parsePoint(options.from);
   if (!from) return badInput("--from '" + options.from + "' is not valid; expected world coordinates X,Y such as 10.5,3");
   const auto to = parsePoint(options.to);
@@ -83,18 +95,35 @@ int run(const PathOptions& options) {
     report["alert"] = nullptr;
   }
 
+  if (options.graph == "two-level")
+    return answer<TwoLevelSubgoalGraph, TwoLevelQueryWorkspace>(options, *source, planning, *from, *to, report);
+  if (options.graph == "hierarchy")
+    return answer<SubgoalHierarchy, SubgoalHierarchyWorkspace>(options, *source, planning, *from, *to, report);
+  return answer<SubgoalGraph, SubgoalQueryWorkspace>(options, *source, planning, *from, *to, report);
+}
+
+const char* kindName(const SubgoalGraph&) { return "simple"; }
+const char* kindName(const TwoLevelSubgoalGraph&) { return "two-level"; }
+const char* kindName(const SubgoalHierarchy& graph) {
+  return graph.searchesHierarchy() ? "hierarchy" : "hierarchy (two-level A* chosen)";
+}
+
+template <class Graph, class Workspace>
+int answer(const PathOptions& options, const MapSource& source, const Grid& planning, Vec2 from, Vec2 to,
+           nlohmann::json& report) {
+  const Grid& grid = source.map.grid;
   const auto buildStart = std::chrono::steady_clock::now();
-  Result<SubgoalGraph> graph = SubgoalGraph::build(planning);
+  Result<Graph> graph = Graph::build(planning);
   const double buildMs = millisecondsSince(buildStart);
   if (!graph) return badInput(graph.message());
-  report["graph"] = {{"kind", "simple"},
+  report["graph"] = {{"kind", kindName(*graph)},
                      {"subgoals", graph->subgoalCount()},
                      {"edges", graph->edgeCount()},
                      {"build_ms", buildMs},
                      {"memory_bytes", graph->memoryBytes()}};
 
-  const Cell startCell = grid.worldToCell(*from), goalCell = grid.worldToCell(*to);
-  SubgoalQueryWorkspace workspace;
+  const Cell startCell = grid.worldToCell(from), goalCell = grid.worldToCell(to);
+  Workspace workspace;
   GridPath path;
   graph->findPath(startCell, goalCell, workspace, path, options.snapRadius);  // warm-up
   // H-time: median of repeated queries on the warm workspace (SPEC 4: connect + search).
@@ -120,8 +149,8 @@ int run(const PathOptions& options) {
                     ") with no free planning cell within " + std::to_string(options.snapRadius) +
                     " cells; pick a free point or raise --snap-radius");
 
-  report["from"] = {from->x, from->y};
-  report["to"] = {to->x, to->y};
+  report["from"] = {from.x, from.y};
+  report["to"] = {to.x, to.y};
   report["status"] = std::string(toString(path.status));
   report["start_cell"] = cellJson(path.start);
   report["goal_cell"] = cellJson(path.goal);
@@ -156,7 +185,7 @@ int run(const PathOptions& options) {
     std::printf("%s\n", report.dump(2).c_str());
     return kExitOk;
   }
-  std::printf("map:        %s, %d x %d cells, cell size %g\n", source->map.sourcePath.c_str(), grid.width(),
+  std::printf("map:        %s, %d x %d cells, cell size %g\n", source.map.sourcePath.c_str(), grid.width(),
               grid.height(), grid.cellSize());
   if (options.noAlert) {
     std::printf("alert:      none (--no-alert: planning on the raw map)\n");
@@ -164,11 +193,11 @@ int run(const PathOptions& options) {
     std::printf("distance:   built in %.2f ms, max distance %g\n", report["distance_map"]["build_ms"].get<double>(),
                 report["distance_map"]["max_distance"].get<double>());
     std::printf("alert:      %zu cells, threshold %g = robot radius %g + safety %g\n",
-                report["alert"]["alert_cells"].get<std::size_t>(), source->alert.threshold(),
-                source->alert.robotRadius, source->alert.safetyDistance);
+                report["alert"]["alert_cells"].get<std::size_t>(), source.alert.threshold(),
+                source.alert.robotRadius, source.alert.safetyDistance);
   }
-  std::printf("graph:      simple subgoal graph, %zu subgoals, %zu edges, built in %.2f ms\n", graph->subgoalCount(),
-              graph->edgeCount(), buildMs);
+  std::printf("graph:      %s subgoal graph, %zu subgoals, %zu edges, built in %.2f ms\n", kindName(*graph),
+              graph->subgoalCount(), graph->edgeCount(), buildMs);
   std::printf("query:      cell %d,%d%s -> cell %d,%d%s: %s\n", path.start.x, path.start.y,
               path.startSnapped ? " (snapped)" : "", path.goal.x, path.goal.y, path.goalSnapped ? " (snapped)" : "",
               std::string(toString(path.status)).c_str());
@@ -184,7 +213,7 @@ int run(const PathOptions& options) {
 }
 
 const CommandRegistration registration{
-    "path", "Find a path with the Simple Subgoal Graph (subgoal sequence, length, H-time, graph statistics)",
+    "path", "Find a path with a subgoal graph (subgoal sequence, length, H-time, graph statistics)",
     [](CLI::App& sub) -> CommandRun {
       auto options = std::make_shared<PathOptions>();
       addMapSourceOptions(sub, options->map);
@@ -193,6 +222,10 @@ const CommandRegistration registration{
       sub.add_flag("--json", options->json, "Print the result as JSON");
       sub.add_flag("--no-alert", options->noAlert,
                    "Plan on the raw map (no alert areas), as the MovingAI benchmarks do");
+      sub.add_option("--graph", options->graph,
+                     "Graph: simple (the paper's SSG), two-level, or hierarchy (contraction hierarchy over the "
+                     "two-level graph where it pays)")
+          ->capture_default_str();
       sub.add_option("--snap-radius", options->snapRadius,
                      "A start/goal in a blocked or alert cell moves to the nearest free cell within this many cells")
           ->capture_default_str();

@@ -1,4 +1,4 @@
-// `sgrl scen <file.map> <file.map.scen> [--json] [--astar] [--every N] [--graph simple|two-level]`:
+// `sgrl scen <file.map> <file.map.scen> [--json] [--astar] [--every N] [--graph simple|two-level|hierarchy]`:
 // runs a MovingAI scenario on the raw map (no alert areas, as the benchmarks define
 // it), checks every length against the file's optimal length and reports H-times.
 #include <nlohmann/json.hpp>
@@ -19,6 +19,7 @@
 #include "import/scen.h"
 #include "sgrl/grid_astar.h"
 #include "sgrl/subgoal_graph.h"
+#include "sgrl/subgoal_hierarchy.h"
 #include "sgrl/two_level_subgoal_graph.h"
 
 namespace sgrl::cli {
@@ -58,8 +59,8 @@ int runScenario(const ScenOptions& options, const Grid& grid, const tools::ScenF
 
 int run(const ScenOptions& options) {
   if (options.every < 1) return badInput("--every " + std::to_string(options.every) + " is not valid; expected >= 1");
-  if (options.graph != "simple" && options.graph != "two-level")
-    return badInput("--graph '" + options.graph + "' is not valid; expected simple or two-level");
+  if (options.graph != "simple" && options.graph != "two-level" && options.graph != "hierarchy")
+    return badInput("--graph '" + options.graph + "' is not valid; expected simple, two-level or hierarchy");
   std::error_code ec;
   if (!std::filesystem::is_regular_file(options.mapPath, ec))
     return badInput("map file '" + options.mapPath + "' does not exist (check the path)");
@@ -71,6 +72,7 @@ int run(const ScenOptions& options) {
   if (Status match = tools::checkScenMatchesMap(*scen, options.mapPath, grid.width(), grid.height()); !match)
     return badInput(match.message());
   if (options.graph == "two-level") return runScenario<TwoLevelSubgoalGraph, TwoLevelQueryWorkspace>(options, grid, &*scen);
+  if (options.graph == "hierarchy") return runScenario<SubgoalHierarchy, SubgoalHierarchyWorkspace>(options, grid, &*scen);
   return runScenario<SubgoalGraph, SubgoalQueryWorkspace>(options, grid, &*scen);
 }
 
@@ -81,33 +83,68 @@ int runScenario(const ScenOptions& options, const Grid& grid, const tools::ScenF
   const double buildMs = microsBetween(buildStart, std::chrono::steady_clock::now()) / 1000.0;
   if (!graph) return badInput(graph.message());
 
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < scen->queries.size(); i += static_cast<std::size_t>(options.every)) rows.push_back(i);
+  const auto cellsOf = [&](std::size_t row) {
+    const tools::ScenQuery& q = scen->queries[row];
+    return std::pair{tools::scenToGridCell(q.start, grid.height()), tools::scenToGridCell(q.goal, grid.height())};
+  };
+
+  // Each method is timed in a pass of its own, so that neither evicts the other's data
+  // from the caches between queries (an engine runs many queries on one graph in a row).
   Workspace workspace;
-  GridAStarWorkspace astarWorkspace;
-  GridPath path, astarPath;
+  std::vector<GridPath> paths(rows.size());
+  std::vector<std::vector<Cell>> refinedPaths(rows.size());
+  std::vector<double> ssgTimes, refinedTimes, expansions;
+  if (!rows.empty()) {  // warm the workspace once
+    const auto [s, g] = cellsOf(rows.front());
+    GridPath warm;
+    graph->findPath(s, g, workspace, warm, 0);
+  }
+  // One result buffer reused by every timed query (as an engine would), copied out after.
+  GridPath path;
   std::vector<Cell> refined;
-  std::vector<double> ssgTimes, refinedTimes, astarTimes;
-  int queries = 0, mismatches = 0, unreachableRows = 0;
-  double maxAbsError = 0.0;
-  std::vector<std::string> mismatchLines;
-  for (std::size_t i = 0; i < scen->queries.size(); i += static_cast<std::size_t>(options.every)) {
-    const tools::ScenQuery& q = scen->queries[i];
-    const Cell s = tools::scenToGridCell(q.start, grid.height());
-    const Cell g = tools::scenToGridCell(q.goal, grid.height());
-    if (queries == 0) graph->findPath(s, g, workspace, path, 0);  // warm the workspace once
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto [s, g] = cellsOf(rows[k]);
+    refined.clear();
     const auto t0 = std::chrono::steady_clock::now();
     graph->findPath(s, g, workspace, path, 0);
     const auto t1 = std::chrono::steady_clock::now();
-    refined.clear();
     if (path.found()) {
       refined.push_back(path.waypoints.front());
-      for (std::size_t k = 1; k < path.waypoints.size(); ++k)
-        appendDiagonalFirstSegment(path.waypoints[k - 1], path.waypoints[k], refined);
+      for (std::size_t i = 1; i < path.waypoints.size(); ++i)
+        appendDiagonalFirstSegment(path.waypoints[i - 1], path.waypoints[i], refined);
     }
     const auto t2 = std::chrono::steady_clock::now();
     ssgTimes.push_back(microsBetween(t0, t1));
     refinedTimes.push_back(microsBetween(t0, t2));
-    ++queries;
+    expansions.push_back(static_cast<double>(workspace.expandedCount()));
+    paths[k] = path;
+    refinedPaths[k] = refined;
+  }
+  std::vector<GridPath> astarPaths;
+  std::vector<double> astarTimes;
+  if (options.astar) {
+    GridAStarWorkspace astarWorkspace;
+    astarPaths.resize(rows.size());
+    GridPath astarPath;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const auto [s, g] = cellsOf(rows[k]);
+      const auto a0 = std::chrono::steady_clock::now();
+      gridAStar(grid, s, g, astarWorkspace, astarPath, 0);
+      astarTimes.push_back(microsBetween(a0, std::chrono::steady_clock::now()));
+      astarPaths[k].status = astarPath.status;  // only status and length are compared
+      astarPaths[k].length = astarPath.length;
+    }
+  }
 
+  const int queries = static_cast<int>(rows.size());
+  int mismatches = 0, unreachableRows = 0;
+  double maxAbsError = 0.0;
+  std::vector<std::string> mismatchLines;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const tools::ScenQuery& q = scen->queries[rows[k]];
+    const GridPath& path = paths[k];
     bool ok;
     if (q.unreachable()) {
       ++unreachableRows;
@@ -118,14 +155,12 @@ int runScenario(const ScenOptions& options, const Grid& grid, const tools::ScenF
         const double error = std::abs(path.length - q.optimalLength);
         maxAbsError = std::max(maxAbsError, error);
         ok = error <= q.tolerance;
-        const auto refinedLength = validCellPathLength(grid, refined);
+        const auto refinedLength = validCellPathLength(grid, refinedPaths[k]);
         ok = ok && refinedLength && std::abs(*refinedLength - path.length) <= 1e-9 * std::max(1.0, path.length);
       }
     }
     if (options.astar) {
-      const auto a0 = std::chrono::steady_clock::now();
-      gridAStar(grid, s, g, astarWorkspace, astarPath, 0);
-      astarTimes.push_back(microsBetween(a0, std::chrono::steady_clock::now()));
+      const GridPath& astarPath = astarPaths[k];
       if (astarPath.status != path.status ||
           (path.found() && std::abs(astarPath.length - path.length) > 1e-9 * std::max(1.0, path.length)))
         ok = false;
@@ -153,12 +188,17 @@ int runScenario(const ScenOptions& options, const Grid& grid, const tools::ScenF
   report["ssg_refined"] = toJson(ssgRefined);
   report["astar"] = options.astar ? toJson(astar) : nlohmann::json(nullptr);
   report["speedup_median"] = options.astar && ssg.median > 0.0 ? nlohmann::json(astar.median / ssg.median) : nlohmann::json(nullptr);
+  report["expanded_median"] = summarize(expansions).median;
   report["build_ms"] = buildMs;
   report["subgoals"] = graph->subgoalCount();
   report["edges"] = graph->edgeCount();
   if constexpr (std::is_same_v<Graph, TwoLevelSubgoalGraph>) {
     report["global_subgoals"] = graph->globalSubgoalCount();
     report["global_edges"] = graph->globalEdgeCount();
+  }
+  if constexpr (std::is_same_v<Graph, SubgoalHierarchy>) {
+    report["global_subgoals"] = graph->nodeCount();
+    report["shortcuts"] = graph->shortcutCount();
   }
 
   for (const std::string& line : mismatchLines) std::fprintf(stderr, "mismatch: %s\n", line.c_str());
@@ -190,7 +230,7 @@ const CommandRegistration registration{
       sub.add_flag("--json", options->json, "Print the report as JSON");
       sub.add_flag("--astar", options->astar, "Also run and time grid A* (the baseline) on every query");
       sub.add_option("--every", options->every, "Run every Nth query only (N >= 1)")->capture_default_str();
-      sub.add_option("--graph", options->graph, "Graph to query: simple or two-level")->capture_default_str();
+      sub.add_option("--graph", options->graph, "Graph to query: simple, two-level or hierarchy (contraction hierarchy over the two-level graph)")->capture_default_str();
       sub.footer(
           "Exit status: 0 when every length matches the file (within its printing precision) and every "
           "unreachable row (length 0, start != goal) is unreachable; 1 on a mismatch (listed on stderr); "

@@ -1,7 +1,8 @@
-// Two-level subgoal graph next to the simple one: construction time (shared maps and a
-// 1000 x 1000 random map) and the H-time of FindPath, and FindPath + refinement into
-// the full cell path, over each map's .scen queries. Both graphs are timed in the same
-// process so that their ratio survives a noisy machine. Timings are never asserted.
+// Two-level subgoal graph and the subgoal hierarchy next to the simple graph:
+// construction time (shared maps and a 1000 x 1000 random map) and the H-time of
+// FindPath, and FindPath + refinement into the full cell path, over each map's .scen
+// queries. All graphs are timed in the same process so that their ratios survive a
+// noisy machine. Timings are never asserted.
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -12,6 +13,7 @@
 #include "import/import_map.h"
 #include "import/scen.h"
 #include "sgrl/subgoal_graph.h"
+#include "sgrl/subgoal_hierarchy.h"
 #include "sgrl/two_level_subgoal_graph.h"
 #include "test_paths.h"
 
@@ -23,6 +25,7 @@ struct Scenario {
   Grid grid;
   SubgoalGraph simple;
   TwoLevelSubgoalGraph twoLevel;
+  SubgoalHierarchy hierarchy;
   std::vector<std::pair<Cell, Cell>> queries;
 };
 
@@ -40,6 +43,7 @@ const Scenario* scenario(const std::string& name) {
     s->grid = map->grid;
     s->simple = std::move(*SubgoalGraph::build(s->grid));
     s->twoLevel = std::move(*TwoLevelSubgoalGraph::build(s->grid));
+    s->hierarchy = std::move(*SubgoalHierarchy::build(s->grid));
     for (const auto& q : scen->queries)
       s->queries.push_back({tools::scenToGridCell(q.start, s->grid.height()), tools::scenToGridCell(q.goal, s->grid.height())});
     slot = std::move(s);
@@ -118,6 +122,22 @@ void BM_TwoLevelFindPathRefined(benchmark::State& state) {
   state.SetLabel(kMaps[state.range(0)]);
 }
 BENCHMARK(BM_TwoLevelFindPathRefined)->DenseRange(0, 6)->Unit(benchmark::kMicrosecond);
+
+void BM_HierarchyFindPathRefined(benchmark::State& state) {
+  const Scenario* s = scenario(kMaps[state.range(0)]);
+  if (!s) return state.SkipWithError("shared maps not present");
+  findPathLoop<SubgoalHierarchy, SubgoalHierarchyWorkspace>(state, s->hierarchy, *s, true);
+  state.SetLabel(std::string(kMaps[state.range(0)]) + (s->hierarchy.searchesHierarchy() ? " (hierarchy)" : " (two-level A*)"));
+}
+BENCHMARK(BM_HierarchyFindPathRefined)->DenseRange(0, 6)->Unit(benchmark::kMicrosecond);
+
+void BM_HierarchyBuild(benchmark::State& state) {
+  const Scenario* s = scenario(kMaps[state.range(0)]);
+  if (!s) return state.SkipWithError("shared maps not present");
+  for (auto _ : state) benchmark::DoNotOptimize(SubgoalHierarchy::build(s->grid));
+  state.SetLabel(kMaps[state.range(0)]);
+}
+BENCHMARK(BM_HierarchyBuild)->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
 
 void BM_SimpleFindPathRefined(benchmark::State& state) {
   const Scenario* s = scenario(kMaps[state.range(0)]);

@@ -1,4 +1,5 @@
-// Two-level subgoal graph: lengths against an independent Dijkstra and grid A*, the
+// Two-level subgoal graph and the subgoal hierarchy over it (one typed suite, both
+// answering the same queries): lengths against an independent Dijkstra and grid A*, the
 // expanded sequence checked segment by segment with a brute-force direct-h-reachability
 // test written here from the definitions, construction invariants, statuses, a sample
 // of every shared scenario file, and concurrent queries.
@@ -7,7 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <string>
 #include <thread>
+#include <type_traits>
 
 #include "../search/search_oracles.h"
 #include "import/import_map.h"
@@ -15,6 +18,7 @@
 #include "sgrl/grid_astar.h"
 #include "sgrl/octile.h"
 #include "sgrl/subgoal_graph.h"
+#include "sgrl/subgoal_hierarchy.h"
 #include "sgrl/two_level_subgoal_graph.h"
 #include "test_paths.h"
 
@@ -67,8 +71,8 @@ bool directlyHReachableBruteForce(const Grid& grid, Cell a, Cell b) {
   return true;
 }
 
-void expectOptimalDirectSequence(const Grid& grid, const TwoLevelSubgoalGraph& graph, Cell s, Cell g, double truth,
-                                 TwoLevelQueryWorkspace& ws) {
+template <class Graph, class Workspace>
+void expectOptimalDirectSequence(const Grid& grid, const Graph& graph, Cell s, Cell g, double truth, Workspace& ws) {
   const GridPath path = graph.findPath(s, g, ws);
   if (std::isinf(truth)) {
     EXPECT_EQ(path.status, PathStatus::Unreachable);
@@ -96,6 +100,32 @@ void expectOptimalDirectSequence(const Grid& grid, const TwoLevelSubgoalGraph& g
   EXPECT_NEAR(*refinedLength, truth, 1e-9 * std::max(1.0, truth));
 }
 
+// The graph kinds under test: the two-level graph, and the hierarchy forced to search its
+// contraction hierarchy (Automatic would pick two-level A* on many small maps).
+struct TwoLevelKind {
+  using Graph = TwoLevelSubgoalGraph;
+  using Workspace = TwoLevelQueryWorkspace;
+  static Result<Graph> build(const Grid& grid) { return Graph::build(grid); }
+};
+struct HierarchyKind {
+  using Graph = SubgoalHierarchy;
+  using Workspace = SubgoalHierarchyWorkspace;
+  static Result<Graph> build(const Grid& grid) {
+    return Graph::build(grid, SubgoalHierarchySettings{HierarchySearch::Hierarchy});
+  }
+};
+template <class Kind>
+class SubgoalLevelsQuery : public ::testing::Test {};
+using Kinds = ::testing::Types<TwoLevelKind, HierarchyKind>;
+class KindName {
+ public:
+  template <class T>
+  static std::string GetName(int) {
+    return std::is_same_v<T, TwoLevelKind> ? "TwoLevel" : "Hierarchy";
+  }
+};
+TYPED_TEST_SUITE(SubgoalLevelsQuery, Kinds, KindName);
+
 struct MapCase {
   int width, height;
   double density;
@@ -103,17 +133,18 @@ struct MapCase {
   int sources, goalsPerSource;
 };
 
-TEST(TwoLevelQuery, MatchesDijkstraOnRandomMaps) {
+TYPED_TEST(SubgoalLevelsQuery, MatchesDijkstraOnRandomMaps) {
+  using Kind = TypeParam;
   const MapCase cases[] = {
       {1, 1, 0.0, 0, 1, 1},     {2, 3, 0.2, 0, 3, 6},     {5, 5, 0.3, 0, 5, 10},     {9, 14, 0.15, 1, 6, 15},
       {24, 24, 0.1, 3, 6, 20},  {24, 24, 0.35, 0, 6, 20}, {40, 30, 0.05, 4, 6, 30},  {64, 48, 0.2, 6, 4, 30},
       {64, 64, 0.05, 10, 4, 30}, {128, 96, 0.3, 0, 2, 30}, {256, 256, 0.1, 20, 1, 40}, {256, 256, 0.0, 40, 1, 40},
   };
-  TwoLevelQueryWorkspace ws;
+  typename Kind::Workspace ws;
   for (const MapCase& c : cases)
     for (std::uint64_t seed = 1; seed <= 2; ++seed) {
       const Grid grid = test::randomMap(c.width, c.height, c.density, seed * 7919 + c.width, c.rectangles);
-      const auto built = TwoLevelSubgoalGraph::build(grid);
+      const auto built = Kind::build(grid);
       ASSERT_TRUE(built.ok());
       for (const Cell s : test::randomFreeCells(grid, c.sources, seed + 3)) {
         const auto dist = test::dijkstraFrom(grid, s);
@@ -123,17 +154,21 @@ TEST(TwoLevelQuery, MatchesDijkstraOnRandomMaps) {
     }
 }
 
-TEST(TwoLevelQuery, EverySubgoalToEveryCellOnPillarAndRoomMaps) {
+TYPED_TEST(SubgoalLevelsQuery, EverySubgoalToEveryCellOnPillarAndRoomMaps) {
+  using Kind = TypeParam;
   // Pillars and rooms give many subgoals, local ones and added edges.
   Grid pillars(17, 13);
   for (int y = 2; y < 13; y += 3)
     for (int x = 2; x < 17; x += 4) pillars.setBlocked(x, y);
   Grid rooms = test::randomMap(30, 22, 0.04, 5, 5);
   for (const Grid* grid : {&pillars, &rooms}) {
-    const auto built = TwoLevelSubgoalGraph::build(*grid);
+    const auto built = Kind::build(*grid);
     ASSERT_TRUE(built.ok());
-    EXPECT_LT(built->globalSubgoalCount(), built->subgoalCount()) << "some subgoal should be local";
-    TwoLevelQueryWorkspace ws;
+    if constexpr (std::is_same_v<Kind, TwoLevelKind>)
+      EXPECT_LT(built->globalSubgoalCount(), built->subgoalCount()) << "some subgoal should be local";
+    else
+      EXPECT_TRUE(built->searchesHierarchy());
+    typename Kind::Workspace ws;
     for (std::uint32_t id = 0; id < built->subgoalCount(); id += 3) {
       const Cell s = built->subgoal(id);
       const auto dist = test::dijkstraFrom(*grid, s);
@@ -180,13 +215,14 @@ TEST(TwoLevelConstruction, SubgoalsMatchSimpleGraphAndAddedEdgesAreHReachableCha
   }
 }
 
-TEST(TwoLevelQuery, StatusesSnappingAndWorldCoordinates) {
+TYPED_TEST(SubgoalLevelsQuery, StatusesSnappingAndWorldCoordinates) {
+  using Kind = TypeParam;
   Grid grid(30, 9);
   grid.setBlocked(CellRect{14, 0, 16, 9});
   grid.setBlocked(CellRect{0, 0, 6, 9});
   grid.setBlocked(CellRect{20, 3, 22, 5});
-  const auto built = TwoLevelSubgoalGraph::build(grid);
-  TwoLevelQueryWorkspace ws;
+  const auto built = Kind::build(grid);
+  typename Kind::Workspace ws;
   const GridPath across = built->findPath(Cell{8, 4}, Cell{25, 4}, ws);
   EXPECT_EQ(across.status, PathStatus::Unreachable);
   EXPECT_TRUE(across.waypoints.empty());
@@ -201,20 +237,21 @@ TEST(TwoLevelQuery, StatusesSnappingAndWorldCoordinates) {
   EXPECT_NEAR(snapped.length, test::dijkstraFrom(grid, {16, 4})[grid.index(27, 2)], 1e-9);
   Grid scaled(20, 20, 0.5, Vec2{-3.0, 2.0});
   scaled.setBlocked(CellRect{5, 0, 6, 15});
-  const auto world = TwoLevelSubgoalGraph::build(scaled);
+  const auto world = Kind::build(scaled);
   const GridPath path = world->findPath(Vec2{-2.9, 2.1}, Vec2{6.9, 2.1}, ws);
   ASSERT_TRUE(path.found());
   EXPECT_EQ(path.goal, (Cell{19, 0}));
   EXPECT_NEAR(path.length, test::dijkstraFrom(scaled, {0, 0})[scaled.index(19, 0)], 1e-9);
 }
 
-TEST(TwoLevelQuery, RepeatedGoalReusesItsLinksCorrectly) {
+TYPED_TEST(SubgoalLevelsQuery, RepeatedGoalReusesItsLinksCorrectly) {
+  using Kind = TypeParam;
   // Many starts to one goal (the cached goal links), then other graphs and goals.
   const Grid grid = test::randomMap(90, 70, 0.15, 21, 8);
   const Grid other = test::randomMap(90, 70, 0.15, 22, 8);
-  const auto a = TwoLevelSubgoalGraph::build(grid);
-  const auto b = TwoLevelSubgoalGraph::build(other);
-  TwoLevelQueryWorkspace ws;
+  const auto a = Kind::build(grid);
+  const auto b = Kind::build(other);
+  typename Kind::Workspace ws;
   const Cell goal = test::randomFreeCells(grid, 1, 4).front();
   const auto dist = test::dijkstraFrom(grid, goal);  // symmetric costs: distances to the goal
   for (const Cell s : test::randomFreeCells(grid, 30, 9)) {
@@ -224,7 +261,8 @@ TEST(TwoLevelQuery, RepeatedGoalReusesItsLinksCorrectly) {
   }
 }
 
-TEST(TwoLevelQuery, SampleOfEverySharedScenarioMatchesOptimalLengths) {
+TYPED_TEST(SubgoalLevelsQuery, SampleOfEverySharedScenarioMatchesOptimalLengths) {
+  using Kind = TypeParam;
   const std::string mapsDir = test::mapPath("movingai");
   if (mapsDir.empty()) GTEST_SKIP() << "no MovingAI maps";
   std::vector<std::filesystem::path> scens;
@@ -232,7 +270,7 @@ TEST(TwoLevelQuery, SampleOfEverySharedScenarioMatchesOptimalLengths) {
     if (entry.path().extension() == ".scen") scens.push_back(entry.path());
   std::sort(scens.begin(), scens.end());
   ASSERT_FALSE(scens.empty());
-  TwoLevelQueryWorkspace ws;
+  typename Kind::Workspace ws;
   for (const auto& scenPath : scens) {
     std::filesystem::path mapPath = scenPath;
     mapPath.replace_extension();  // X.map.scen -> X.map
@@ -246,7 +284,7 @@ TEST(TwoLevelQuery, SampleOfEverySharedScenarioMatchesOptimalLengths) {
     ASSERT_TRUE(map.ok()) << map.message();
     ASSERT_TRUE(scen.ok()) << scen.message();
     const Grid& grid = map->grid;
-    const auto built = TwoLevelSubgoalGraph::build(grid);
+    const auto built = Kind::build(grid);
     ASSERT_TRUE(built.ok());
     const std::size_t stride = std::max<std::size_t>(1, scen->queries.size() / 60);
     for (std::size_t i = 0; i < scen->queries.size(); i += stride) {
@@ -266,22 +304,23 @@ TEST(TwoLevelQuery, SampleOfEverySharedScenarioMatchesOptimalLengths) {
   }
 }
 
-TEST(TwoLevelQuery, ConcurrentQueriesMatchSerial) {
+TYPED_TEST(SubgoalLevelsQuery, ConcurrentQueriesMatchSerial) {
+  using Kind = TypeParam;
   const Grid grid = test::randomMap(200, 160, 0.2, 98, 12);
-  const auto built = TwoLevelSubgoalGraph::build(grid);
+  const auto built = Kind::build(grid);
   ASSERT_TRUE(built.ok());
   const auto starts = test::randomFreeCells(grid, 200, 15);
   auto goals = test::randomFreeCells(grid, 200, 16);
   for (std::size_t i = 0; i < goals.size(); i += 5) goals[i] = goals[0];  // exercise the goal cache
   std::vector<GridPath> serial(starts.size());
-  TwoLevelQueryWorkspace ws;
+  typename Kind::Workspace ws;
   for (std::size_t i = 0; i < starts.size(); ++i) serial[i] = built->findPath(starts[i], goals[i], ws);
   constexpr int kThreads = 4;
   std::vector<std::vector<GridPath>> parallel(kThreads, std::vector<GridPath>(starts.size()));
   std::vector<std::thread> threads;
   for (int t = 0; t < kThreads; ++t)
     threads.emplace_back([&, t] {
-      TwoLevelQueryWorkspace own;
+      typename Kind::Workspace own;
       static constexpr std::size_t kStrides[kThreads] = {7, 11, 13, 17};
       for (std::size_t k = 0; k < starts.size(); ++k) {
         const std::size_t i = (k * kStrides[t] + static_cast<std::size_t>(t)) % starts.size();

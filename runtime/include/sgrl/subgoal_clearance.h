@@ -18,6 +18,7 @@
 // is undirected, and the diagonal-first path between the two ends is valid both ways.
 // Cost: O(length of the four diagonal scans), never a pairwise test.
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -92,32 +93,42 @@ void SubgoalClearance::forEachDirectHReachable(Cell s, Visit&& visit) const {
     const std::uint32_t found = code(x, y);
     if (found < kBlockedCell) visit(found, Cell{x, y});
   }
+  // Per step, the current cell's clearances also answer the no-corner-cutting test: a
+  // clearance above 0 means that neighbour is free (only a 0 needs a look at the code).
+  // Two free side neighbours keep the diagonal cell inside the map, so the step itself
+  // needs no bounds check.
   for (int d = 4; d < 8; ++d) {
     const int c1 = d - 4, c2 = (d - 3) % 4;
     const int dx = kDirectionDx[d], dy = kDirectionDy[d];
+    const int horizontal = dx > 0 ? 0 : 2, vertical = dy > 0 ? 1 : 3;
+    const std::ptrdiff_t stride = static_cast<std::ptrdiff_t>(dy) * width_ + dx;
     int limit1 = origin.moves[c1], limit2 = origin.moves[c2];
     int x = s.x, y = s.y;
+    const Clearances* cell = &origin;
     for (;;) {
-      if (!free(x + dx, y) || !free(x, y + dy)) break;  // SPEC 2: no corner cutting
+      if (cell->moves[horizontal] == 0 && !free(x + dx, y)) break;  // SPEC 2: no corner cutting
+      if (cell->moves[vertical] == 0 && !free(x, y + dy)) break;
       x += dx;
       y += dy;
-      const std::uint32_t here = code(x, y);
+      cell += stride;
+      const std::uint32_t here = cell->code;
       if (here == kBlockedCell) break;
       if (here != kFreeCell) {
         visit(here, Cell{x, y});
         break;
       }
-      const Clearances& cl = clearances_[index(x, y)];
-      const int k1 = cl.moves[c1];
+      const int k1 = cell->moves[c1];
       if (k1 < limit1) {
-        const std::uint32_t found = code(x + (k1 + 1) * kDirectionDx[c1], y + (k1 + 1) * kDirectionDy[c1]);
-        if (found < kBlockedCell) visit(found, Cell{x + (k1 + 1) * kDirectionDx[c1], y + (k1 + 1) * kDirectionDy[c1]});
+        const int fx = x + (k1 + 1) * kDirectionDx[c1], fy = y + (k1 + 1) * kDirectionDy[c1];
+        const std::uint32_t found = code(fx, fy);
+        if (found < kBlockedCell) visit(found, Cell{fx, fy});
         limit1 = k1;
       }
-      const int k2 = cl.moves[c2];
+      const int k2 = cell->moves[c2];
       if (k2 < limit2) {
-        const std::uint32_t found = code(x + (k2 + 1) * kDirectionDx[c2], y + (k2 + 1) * kDirectionDy[c2]);
-        if (found < kBlockedCell) visit(found, Cell{x + (k2 + 1) * kDirectionDx[c2], y + (k2 + 1) * kDirectionDy[c2]});
+        const int fx = x + (k2 + 1) * kDirectionDx[c2], fy = y + (k2 + 1) * kDirectionDy[c2];
+        const std::uint32_t found = code(fx, fy);
+        if (found < kBlockedCell) visit(found, Cell{fx, fy});
         limit2 = k2;
       }
     }

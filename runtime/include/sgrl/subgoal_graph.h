@@ -49,7 +49,7 @@ class SubgoalQueryWorkspace {
   };
   void prepare(std::size_t nodeCount);
   std::vector<Node> nodes_;
-  std::vector<HeapEntry> heap_;
+  std::vector<HeapEntry> heap_;  // storage of the search heap (its size lives in the search)
   std::uint32_t stamp_ = 0;
   std::size_t expanded_ = 0;
 };

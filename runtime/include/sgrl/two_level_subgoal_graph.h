@@ -49,14 +49,24 @@ class TwoLevelQueryWorkspace {
 
  private:
   friend class TwoLevelSubgoalGraph;
-  struct Node {
-    double g;
+  friend class SubgoalHierarchy;  // expands two-level edges inside its own answers
+  /// Everything the search reads of a node, in one aligned 32-byte record: its query
+  /// state, plus a copy of its cell and edge ranges from the graph. The search touches
+  /// nodes all over the graph, so one cache line per node is what matters; when a node is
+  /// queued its line is already loaded and the start of its edge list can be prefetched.
+  struct alignas(32) NodeState {
+    double g;                 // +inf until reached; valid when stamp is this query's
+    std::uint32_t stamp;      // query that last touched the node (else g, info are stale)
+    std::uint32_t info;       // bit 0: expanded; bits 1..31: goal-link slot + 1 (0: none)
+    std::uint32_t firstEdge;  // graph offsets_[id]
+    std::uint32_t globalEnd;  // graph globalEnds_[id]
+    std::uint32_t localEnd;   // local subgoal: offsets_[id + 1]; global one: globalEnd
+    std::uint16_t x, y;       // its cell
+  };
+  /// Written only when a node's g improves, read when the path is traced back.
+  struct NodeParent {
     std::uint32_t parent;
-    std::uint32_t parentEdge;   // directed edge index that reached the node, or none
-    std::uint32_t openStamp;    // g, parent valid in this query
-    std::uint32_t closedStamp;  // expanded in this query
-    std::uint32_t goalStamp;    // goalSlot valid in this query
-    std::uint32_t goalSlot;     // index into goalLinks_
+    std::uint32_t parentEdge;  // directed edge index that reached the node, or none
   };
   /// A node's cheapest link to the goal: cost, and the local subgoal it passes (or none)
   /// with the directed edge from that subgoal to the node.
@@ -71,9 +81,9 @@ class TwoLevelQueryWorkspace {
     double g;
     std::uint32_t node;
   };
-  void prepare(std::size_t nodeCount);
-  std::vector<Node> nodes_;
-  std::vector<HeapEntry> heap_;
+  std::vector<NodeState> states_;
+  std::vector<NodeParent> parents_;
+  std::vector<HeapEntry> heap_;  // storage of the search heap (its size lives in the search)
   std::vector<GoalLink> goalLinks_;
   std::vector<std::uint32_t> reversedPath_;
   struct ExpandFrame {
@@ -83,6 +93,7 @@ class TwoLevelQueryWorkspace {
   std::vector<ExpandFrame> expandStack_;
   std::uint32_t stamp_ = 0;
   std::size_t expanded_ = 0;
+  std::uint64_t layoutSerial_ = 0;       // graph whose layout states_ copies (0: none)
   std::uint64_t cachedGraphSerial_ = 0;  // graph whose goal links goalLinks_ holds (0: none)
   Cell cachedGoal_{-1, -1};
 };
@@ -135,6 +146,7 @@ class TwoLevelSubgoalGraph {
 
  private:
   friend class TwoLevelBuilder;
+  friend class SubgoalHierarchy;  // builds its contraction hierarchy on the global level
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   /// One directed edge: target id and its cell (uint16 fits kMaxSide).
   struct Edge {
@@ -142,6 +154,8 @@ class TwoLevelSubgoalGraph {
     std::uint16_t x, y;
   };
   std::uint32_t findEdge(std::uint32_t from, std::uint32_t to) const;
+  /// Starts a query in ws: new stamp, empty heap, node records of this graph.
+  void prepare(TwoLevelQueryWorkspace& ws) const;
   void linkGoal(Cell goal, std::uint32_t goalCode, TwoLevelQueryWorkspace& ws) const;
   void appendMidpoints(std::uint32_t edge, bool reversed, std::vector<TwoLevelQueryWorkspace::ExpandFrame>& stack,
                        std::vector<Cell>& out) const;

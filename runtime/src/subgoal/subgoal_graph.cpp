@@ -4,12 +4,11 @@
 #include <string>
 
 #include "sgrl/octile.h"
-#include "search/search_heap_order.h"
+#include "search/search_heap.h"
 
 namespace sgrl {
 namespace {
 
-using HeapOrder = detail::SearchHeapOrder;
 constexpr std::uint32_t kNoParent = 0xFFFFFFFFu;
 
 }  // namespace
@@ -23,7 +22,6 @@ void SubgoalQueryWorkspace::prepare(std::size_t nodeCount) {
     for (Node& node : nodes_) node.openStamp = node.closedStamp = node.goalStamp = 0;
     stamp_ = 1;
   }
-  heap_.clear();
   expanded_ = 0;
 }
 
@@ -72,7 +70,7 @@ PathStatus SubgoalGraph::findPath(Cell start, Cell goal, SubgoalQueryWorkspace& 
 
   ws.prepare(static_cast<std::size_t>(n) + 2);
   auto& nodes = ws.nodes_;
-  auto& heap = ws.heap_;
+  detail::SearchHeap<SubgoalQueryWorkspace::HeapEntry> heap(ws.heap_);
   const std::uint32_t stamp = ws.stamp_;
 
   // Connect the goal: mark the subgoals it can reach directly.
@@ -85,14 +83,13 @@ PathStatus SubgoalGraph::findPath(Cell start, Cell goal, SubgoalQueryWorkspace& 
     if (!linked) return out.status = PathStatus::Unreachable;
   }
 
-  const auto relax = [&](std::uint32_t id, Cell cell, double g, std::uint32_t parent) {
+  const auto relax = [&](std::uint32_t id, Cell cell, double g, std::uint32_t parent) __attribute__((always_inline)) {
     auto& node = nodes[id];
     if (node.openStamp == stamp && (node.closedStamp == stamp || g >= node.g)) return;
     node.g = g;
     node.parent = parent;
     node.openStamp = stamp;
-    heap.push_back({g + octileDistance(cell, goal), g, id});
-    std::push_heap(heap.begin(), heap.end(), HeapOrder{});
+    heap.push({g + octileDistance(cell, goal), g, id});
   };
   // Connect the start: its direct-h-reachable subgoals are its successors.
   nodes[startId].g = 0.0;
@@ -100,18 +97,16 @@ PathStatus SubgoalGraph::findPath(Cell start, Cell goal, SubgoalQueryWorkspace& 
   nodes[startId].openStamp = stamp;
   if (startId == n) {
     nodes[startId].closedStamp = stamp;
-    clearance_.forEachDirectHReachable(start, [&](std::uint32_t id, Cell cell) {
+    clearance_.forEachDirectHReachable(start, [&](std::uint32_t id, Cell cell) __attribute__((always_inline)) {
       relax(id, cell, octileDistance(start, cell), startId);
     });
   } else {
-    heap.push_back({octileDistance(start, goal), 0.0, startId});
+    heap.push({octileDistance(start, goal), 0.0, startId});
   }
 
   bool reached = false;
   while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), HeapOrder{});
-    const auto entry = heap.back();
-    heap.pop_back();
+    const auto entry = heap.pop();
     auto& node = nodes[entry.node];
     if (node.closedStamp == stamp || entry.g > node.g) continue;  // stale entry
     node.closedStamp = stamp;

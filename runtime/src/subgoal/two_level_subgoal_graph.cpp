@@ -2,31 +2,48 @@
 // subgoals (plus the start's local subgoals), expand added edges into direct-h-reachable
 // segments.
 #include <algorithm>
+#include <limits>
 
 #include "sgrl/octile.h"
-#include "search/search_heap_order.h"
+#include "search/search_heap.h"
 #include "sgrl/two_level_subgoal_graph.h"
 
 namespace sgrl {
 namespace {
 
-using HeapOrder = detail::SearchHeapOrder;
 constexpr std::uint32_t kNoNode = 0xFFFFFFFFu;
+constexpr double kUnreached = std::numeric_limits<double>::infinity();
+constexpr std::uint32_t kExpanded = 1;  // NodeState::info bit 0
+constexpr std::uint32_t slotInfo(std::size_t slot) { return static_cast<std::uint32_t>(slot + 1) << 1; }
+constexpr bool hasGoalLink(std::uint32_t info) { return (info >> 1) != 0; }
+constexpr std::uint32_t goalSlotOf(std::uint32_t info) { return (info >> 1) - 1; }
 
 }  // namespace
 
-void TwoLevelQueryWorkspace::prepare(std::size_t nodeCount) {
-  if (nodes_.size() != nodeCount) {
-    nodes_.assign(nodeCount, Node{0.0, kNoNode, kNoNode, 0, 0, 0, 0});
-    stamp_ = 0;
-    cachedGraphSerial_ = 0;
+void TwoLevelSubgoalGraph::prepare(TwoLevelQueryWorkspace& ws) const {
+  auto& states = ws.states_;
+  if (ws.layoutSerial_ != serial_ || states.size() != cells_.size() + 2) {
+    // Node ids: subgoals 0..n-1, then the start (if no subgoal) and the goal, no edges.
+    const std::size_t n = cells_.size();
+    states.assign(n + 2, TwoLevelQueryWorkspace::NodeState{kUnreached, 0, 0, 0, 0, 0, 0, 0});
+    ws.parents_.assign(n + 2, TwoLevelQueryWorkspace::NodeParent{kNoNode, kNoNode});
+    for (std::size_t id = 0; id < n; ++id) {
+      auto& state = states[id];
+      state.firstEdge = offsets_[id];
+      state.globalEnd = globalEnds_[id];
+      state.localEnd = global_[id] ? globalEnds_[id] : offsets_[id + 1];
+      state.x = static_cast<std::uint16_t>(cells_[id].x);
+      state.y = static_cast<std::uint16_t>(cells_[id].y);
+    }
+    ws.stamp_ = 0;
+    ws.layoutSerial_ = serial_;
+    ws.cachedGraphSerial_ = 0;
   }
-  if (++stamp_ == 0) {  // wrapped: clear old stamps once so they cannot alias
-    for (Node& node : nodes_) node.openStamp = node.closedStamp = node.goalStamp = 0;
-    stamp_ = 1;
+  if (++ws.stamp_ == 0) {  // wrapped: clear old stamps once so they cannot alias
+    for (auto& state : states) state.stamp = 0;
+    ws.stamp_ = 1;
   }
-  heap_.clear();
-  expanded_ = 0;
+  ws.expanded_ = 0;
 }
 
 void TwoLevelSubgoalGraph::appendMidpoints(std::uint32_t edge, bool reversed,
@@ -71,28 +88,32 @@ std::vector<std::uint32_t> TwoLevelSubgoalGraph::edgeMidpoints(std::uint32_t a, 
 
 // Marks every node with a link to the goal: the goal's direct-h-reachable subgoals (or
 // the goal subgoal itself), and for each local one also its neighbours through it.
+// Runs right after prepare(), so a node stamped in this query is one with a link.
 void TwoLevelSubgoalGraph::linkGoal(Cell goal, std::uint32_t goalCode, TwoLevelQueryWorkspace& ws) const {
-  auto& nodes = ws.nodes_;
+  auto& states = ws.states_;
   const std::uint32_t stamp = ws.stamp_;
+  auto& links = ws.goalLinks_;
   if (ws.cachedGraphSerial_ == serial_ && ws.cachedGoal_ == goal) {
-    for (std::uint32_t slot = 0; slot < ws.goalLinks_.size(); ++slot) {
-      auto& node = nodes[ws.goalLinks_[slot].node];
-      node.goalStamp = stamp;
-      node.goalSlot = slot;
+    for (std::size_t slot = 0; slot < links.size(); ++slot) {
+      auto& state = states[links[slot].node];
+      state.g = kUnreached;
+      state.stamp = stamp;
+      state.info = slotInfo(slot);
     }
     return;
   }
-  auto& links = ws.goalLinks_;
   links.clear();
-  const auto offer = [&](std::uint32_t id, double cost, std::uint32_t via, std::uint32_t viaEdge) {
-    auto& node = nodes[id];
-    if (node.goalStamp == stamp) {
-      auto& link = links[node.goalSlot];
+  const auto offer = [&](std::uint32_t id, double cost, std::uint32_t via, std::uint32_t viaEdge)
+                         __attribute__((always_inline)) {
+    auto& state = states[id];
+    if (state.stamp == stamp) {
+      auto& link = links[goalSlotOf(state.info)];
       if (link.via != kNone && cost < link.cost) link = {id, via, viaEdge, cost};
       return;
     }
-    node.goalStamp = stamp;
-    node.goalSlot = static_cast<std::uint32_t>(links.size());
+    state.g = kUnreached;
+    state.stamp = stamp;
+    state.info = slotInfo(links.size());
     links.push_back({id, via, viaEdge, cost});
   };
   // First the goal's own subgoals (direct links are never replaced: through another
@@ -102,7 +123,7 @@ void TwoLevelSubgoalGraph::linkGoal(Cell goal, std::uint32_t goalCode, TwoLevelQ
   if (goalCode < cells_.size()) {
     offer(goalCode, 0.0, kNone, kNone);
   } else {
-    clearance_.forEachDirectHReachable(goal, [&](std::uint32_t id, Cell cell) {
+    clearance_.forEachDirectHReachable(goal, [&](std::uint32_t id, Cell cell) __attribute__((always_inline)) {
       offer(id, octileDistance(cell, goal), kNone, kNone);
     });
   }
@@ -138,70 +159,97 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
   const std::uint32_t startId = startCode < n ? startCode : n;
   const std::uint32_t goalId = n + 1;
 
-  ws.prepare(static_cast<std::size_t>(n) + 2);
-  auto& nodes = ws.nodes_;
-  auto& heap = ws.heap_;
-  const std::uint32_t stamp = ws.stamp_;
+  prepare(ws);
   linkGoal(goal, goalCode, ws);
   if (ws.goalLinks_.empty()) return out.status = PathStatus::Unreachable;
+  TwoLevelQueryWorkspace::NodeState* const states = ws.states_.data();
+  TwoLevelQueryWorkspace::NodeParent* const parents = ws.parents_.data();
+  const TwoLevelQueryWorkspace::GoalLink* const links = ws.goalLinks_.data();
+  detail::SearchHeap<TwoLevelQueryWorkspace::HeapEntry> heap(ws.heap_);
+  const std::uint32_t stamp = ws.stamp_;
 
-  const auto relax = [&](std::uint32_t id, Cell cell, double g, std::uint32_t parent, std::uint32_t edge) {
-    auto& node = nodes[id];
-    if (node.openStamp == stamp && (node.closedStamp == stamp || g >= node.g)) return;
-    node.g = g;
-    node.parent = parent;
-    node.parentEdge = edge;
-    node.openStamp = stamp;
-    heap.push_back({g + octileDistance(cell, goal), g, id});
-    std::push_heap(heap.begin(), heap.end(), HeapOrder{});
+  // Records g as the node's new best and queues it (the caller checked it improves).
+  const auto improve = [&](TwoLevelQueryWorkspace::NodeState& state, std::uint32_t id, Cell cell, double g,
+                           std::uint32_t parent, std::uint32_t edge) __attribute__((always_inline)) {
+    state.g = g;
+    parents[id] = {parent, edge};
+    __builtin_prefetch(edges_.data() + state.firstEdge);  // what its expansion reads first
+    heap.push({g + octileDistance(cell, goal), g, id});
   };
-  nodes[startId].g = 0.0;
-  nodes[startId].parent = kNoNode;
-  nodes[startId].parentEdge = kNone;
-  nodes[startId].openStamp = stamp;
-  if (startId == n) {
-    // Connect the start: its direct-h-reachable subgoals of both levels.
-    nodes[startId].closedStamp = stamp;
-    clearance_.forEachDirectHReachable(start, [&](std::uint32_t id, Cell cell) {
-      relax(id, cell, octileDistance(start, cell), startId, kNone);
-    });
-  } else {
-    heap.push_back({octileDistance(start, goal), 0.0, startId});
+  const auto relax = [&](std::uint32_t id, Cell cell, double g, std::uint32_t parent, std::uint32_t edge)
+                         __attribute__((always_inline)) {
+    auto& state = states[id];
+    if (state.stamp != stamp) {
+      state.stamp = stamp;
+      state.info = 0;
+    } else if ((state.info & kExpanded) || g >= state.g) {
+      return;
+    }
+    improve(state, id, cell, g, parent, edge);
+  };
+  {
+    auto& state = states[startId];
+    if (state.stamp != stamp) {  // (a goal-linked start keeps its link)
+      state.stamp = stamp;
+      state.info = 0;
+    }
+    state.g = 0.0;
+    parents[startId] = {kNoNode, kNone};
+    if (startId == n) {
+      // Connect the start: its direct-h-reachable subgoals of both levels.
+      state.info |= kExpanded;
+      clearance_.forEachDirectHReachable(start, [&](std::uint32_t id, Cell cell) __attribute__((always_inline)) {
+        relax(id, cell, octileDistance(start, cell), startId, kNone);
+      });
+    } else {
+      heap.push({octileDistance(start, goal), 0.0, startId});
+    }
   }
 
   bool reached = false;
   while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), HeapOrder{});
-    const auto entry = heap.back();
-    heap.pop_back();
-    auto& node = nodes[entry.node];
-    if (node.closedStamp == stamp || entry.g > node.g) continue;  // stale entry
-    node.closedStamp = stamp;
+    const auto entry = heap.pop();
+    const std::uint32_t id = entry.node;
+    auto& node = states[id];
+    if ((node.info & kExpanded) || entry.g > node.g) continue;  // stale entry
+    node.info |= kExpanded;
     ++ws.expanded_;
-    if (entry.node == goalId) {
+    if (id == goalId) {
       reached = true;
       break;
     }
-    if (node.goalStamp == stamp) relax(goalId, goal, entry.g + ws.goalLinks_[node.goalSlot].cost, entry.node, kNone);
-    const Cell here = cells_[entry.node];
-    if (!global_[entry.node]) {
-      // A local node is the start or one of its subgoals (or a goal subgoal entered from
-      // one): it reaches the goal's own local subgoals over local-local edges.
-      for (std::uint32_t e = globalEnds_[entry.node], end = offsets_[entry.node + 1]; e < end; ++e) {
-        const Edge& edge = edges_[e];
-        const auto& target = nodes[edge.target];
-        if (target.goalStamp != stamp || ws.goalLinks_[target.goalSlot].via != kNone) continue;
-        const Cell there{edge.x, edge.y};
-        relax(edge.target, there, entry.g + octileDistance(here, there), entry.node, e);
-      }
+    const std::uint32_t first = node.firstEdge, globalEnd = node.globalEnd, localEnd = node.localEnd;
+    // The neighbours' records are the cache misses of the search: ask for all at once.
+    for (std::uint32_t e = first; e < globalEnd; ++e) __builtin_prefetch(&states[edges_[e].target], 1);
+    if (hasGoalLink(node.info)) relax(goalId, goal, entry.g + links[goalSlotOf(node.info)].cost, id, kNone);
+    const Cell here{node.x, node.y};
+    // A local node is the start or one of its subgoals (or a goal subgoal entered from
+    // one): it reaches the goal's own local subgoals over local-local edges (a global
+    // node's local range is empty).
+    for (std::uint32_t e = globalEnd; e < localEnd; ++e) {
+      const Edge& edge = edges_[e];
+      const auto& target = states[edge.target];
+      if (target.stamp != stamp || !hasGoalLink(target.info) || links[goalSlotOf(target.info)].via != kNone) continue;
+      const Cell there{edge.x, edge.y};
+      relax(edge.target, there, entry.g + octileDistance(here, there), id, e);
     }
     // Global neighbours: other local subgoals are entered from the start side alone.
-    // (Closed neighbours are skipped before any cost is computed: the common case.)
-    for (std::uint32_t e = offsets_[entry.node], end = globalEnds_[entry.node]; e < end; ++e) {
+    // (Expanded neighbours are skipped before any cost is computed: the common case.)
+    for (std::uint32_t e = first; e < globalEnd; ++e) {
       const Edge& edge = edges_[e];
-      if (nodes[edge.target].closedStamp == stamp) continue;
+      auto& target = states[edge.target];
       const Cell there{edge.x, edge.y};
-      relax(edge.target, there, entry.g + octileDistance(here, there), entry.node, e);
+      double g;
+      if (target.stamp != stamp) {
+        target.stamp = stamp;
+        target.info = 0;
+        g = entry.g + octileDistance(here, there);
+      } else {
+        if (target.info & kExpanded) continue;
+        g = entry.g + octileDistance(here, there);
+        if (g >= target.g) continue;
+      }
+      improve(target, edge.target, there, g, id, e);
     }
   }
   if (!reached) return out.status = PathStatus::Unreachable;
@@ -209,15 +257,15 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
   // Abstract path back to the start, then forward with every added edge expanded.
   auto& reversed = ws.reversedPath_;
   reversed.clear();
-  for (std::uint32_t id = nodes[goalId].parent; id != kNoNode; id = nodes[id].parent) reversed.push_back(id);
+  for (std::uint32_t id = parents[goalId].parent; id != kNoNode; id = parents[id].parent) reversed.push_back(id);
   const auto cellOf = [&](std::uint32_t id) { return id < n ? cells_[id] : start; };
   out.waypoints.push_back(cellOf(reversed.back()));
   for (std::size_t i = reversed.size() - 1; i-- > 0;) {
     const std::uint32_t id = reversed[i];
-    if (nodes[id].parentEdge != kNone) appendMidpoints(nodes[id].parentEdge, false, ws.expandStack_, out.waypoints);
+    if (parents[id].parentEdge != kNone) appendMidpoints(parents[id].parentEdge, false, ws.expandStack_, out.waypoints);
     out.waypoints.push_back(cellOf(id));
   }
-  const auto& link = ws.goalLinks_[nodes[reversed.front()].goalSlot];
+  const auto& link = links[goalSlotOf(states[reversed.front()].info)];
   if (link.via != kNone) {
     appendMidpoints(link.viaEdge, true, ws.expandStack_, out.waypoints);  // viaEdge runs via -> node
     out.waypoints.push_back(cells_[link.via]);

@@ -1,0 +1,182 @@
+#pragma once
+// Subgoal hierarchy: a contraction hierarchy (Geisberger et al. 2008) over the global
+// level of a two-level subgoal graph, the idea of Uras and Koenig's SG-CH (2018) in a
+// simple form. It answers the same queries as SubgoalGraph and TwoLevelSubgoalGraph
+// (same contract, same kind of answer: [start, subgoals..., goal] with consecutive
+// entries directly h-reachable, and the exact optimal grid length), but searches far
+// fewer nodes on long paths: mazes, rooms, large random maps.
+//
+// Construction (docs/subgoal-hierarchy.md): build the two-level graph; then contract its
+// global subgoals one at a time, fewest added shortcuts first. Contracting v adds, for
+// each pair of its remaining neighbours u, w, the shortcut u-w of length c(u,v) + c(v,w)
+// unless a witness search finds a path u..w no longer than that avoiding v. The order of
+// contraction is the rank; each edge is kept in the list of its lower-ranked end.
+//
+// Query: connect the start to its direct-h-reachable subgoals (a local one through its
+// global neighbours, as in the two-level query) and the goal likewise; the subgoals
+// reached are the seeds of a bidirectional Dijkstra that only climbs to higher ranks.
+// Paths that use local subgoals alone (start side local a, goal side local b, a == b or
+// a-b an edge) are checked directly. Shortcuts and the two-level graph's added edges are
+// then expanded back into simple-graph edges, so the answer is direct-h-reachable.
+//
+// Layout: global subgoals renumbered by rank (node 0 is contracted first); upward edges
+// in CSR order per node, 24 bytes each: target node, length, and either the two-level
+// graph's edge (an original edge) or the midpoint node and its two halves (a shortcut;
+// both halves are upward edges of the midpoint).
+//
+// Thread safety: a built hierarchy is immutable; any number of threads may query it at
+// once, each with its own SubgoalHierarchyWorkspace.
+
+#include <cstdint>
+#include <vector>
+
+#include "sgrl/grid.h"
+#include "sgrl/grid_path.h"
+#include "sgrl/result.h"
+#include "sgrl/two_level_subgoal_graph.h"
+
+namespace sgrl {
+
+class SubgoalHierarchy;
+
+/// Per-thread scratch memory of SubgoalHierarchy queries (node arrays reset by a
+/// generation stamp, two heaps, the seeds). After the first query on a hierarchy,
+/// queries allocate nothing except when the caller's result vector must grow.
+class SubgoalHierarchyWorkspace {
+ public:
+  /// Nodes settled by the last query, both directions (for statistics).
+  std::size_t expandedCount() const { return expanded_; }
+
+ private:
+  friend class SubgoalHierarchy;
+  struct Side {
+    double distance;
+    std::uint32_t parentEdge;  // upward edge that reached the node, or kSeedFlag | seed slot
+    std::uint32_t stamp;       // distance valid in this query
+  };
+  static constexpr std::uint32_t kSeedFlag = 0x80000000u;
+  /// Marks the goal side's local contacts by subgoal id (local-only routes).
+  struct GoalContactMark {
+    std::uint32_t stamp;
+    double cost;
+  };
+  struct Node {
+    Side side[2];  // 0 = from the start, 1 = from the goal
+  };
+  struct HeapEntry {
+    double distance;
+    std::uint32_t node;
+  };
+  /// How a seed of one side (a global node reached straight from the start or goal
+  /// connection) was reached: through a local subgoal and a two-level edge, or directly.
+  struct Seed {
+    std::uint32_t via;      // local subgoal id passed, or none
+    std::uint32_t viaEdge;  // two-level edge from via to the node's subgoal
+  };
+  /// A subgoal directly h-reachable from the start (goal), any level.
+  struct Contact {
+    std::uint32_t subgoal;
+    double cost;
+  };
+  void prepare(std::size_t nodeCount, std::size_t subgoalCount);
+  std::vector<Node> nodes_;
+  std::vector<GoalContactMark> goalContacts_;
+  std::vector<HeapEntry> heap_[2];
+  std::vector<Seed> seeds_[2];
+  std::vector<Contact> contacts_[2];
+  std::vector<std::uint32_t> chain_;
+  struct ExpandFrame {
+    std::uint32_t value;  // upward edge index, or node to emit
+    std::uint8_t kind;    // 0 = edge low to high, 1 = edge high to low, 2 = emit node
+  };
+  std::vector<ExpandFrame> stack_;
+  TwoLevelQueryWorkspace twoLevel_;  // its expansion stack for the two-level graph's added edges
+  std::uint32_t stamp_ = 0;
+  std::size_t expanded_ = 0;
+};
+
+/// How a SubgoalHierarchy answers queries.
+enum class HierarchySearch {
+  Automatic,  ///< the search that did less work on 64 seeded random queries at build time
+  Hierarchy,  ///< always the hierarchy (unless its contraction exceeded the work budget)
+  TwoLevel,   ///< always two-level A* (no contraction is done)
+};
+
+struct SubgoalHierarchySettings {
+  HierarchySearch search = HierarchySearch::Automatic;
+};
+
+class SubgoalHierarchy {
+ public:
+  SubgoalHierarchy() = default;
+  /// Builds the two-level graph of planningGrid (copied; blocked cells are obstacles or
+  /// alert cells) and the hierarchy over its global level. Fails when a side exceeds
+  /// SubgoalClearance::kMaxSide cells. Deterministic: the same grid and settings give
+  /// the same hierarchy and the same answers.
+  static Result<SubgoalHierarchy> build(const Grid& planningGrid, const SubgoalHierarchySettings& settings = {});
+
+  const Grid& grid() const { return twoLevel_.grid(); }
+  const TwoLevelSubgoalGraph& twoLevel() const { return twoLevel_; }
+  std::size_t subgoalCount() const { return twoLevel_.subgoalCount(); }
+  Cell subgoal(std::uint32_t id) const { return twoLevel_.subgoal(id); }
+  /// Edges of the two-level graph (all levels) plus the shortcuts.
+  std::size_t edgeCount() const { return twoLevel_.edgeCount() + shortcutCount_; }
+  /// Global subgoals (the nodes of the hierarchy).
+  std::size_t nodeCount() const { return subgoalOfNode_.size(); }
+  std::size_t shortcutCount() const { return shortcutCount_; }
+  /// True when queries search the hierarchy; false when the build found that plain
+  /// two-level A* does less work on this map (or the contraction exceeded its work
+  /// budget), in which case queries run TwoLevelSubgoalGraph::findPath.
+  bool searchesHierarchy() const { return searchesHierarchy_; }
+  /// Subgoal id of the node of rank r (0 = contracted first).
+  std::uint32_t subgoalOfRank(std::uint32_t rank) const { return subgoalOfNode_[rank]; }
+  /// Bytes held, the two-level graph included.
+  std::size_t memoryBytes() const;
+
+  /// Same contract as SubgoalGraph::findPath: a blocked start or goal is snapped to the
+  /// nearest free cell within snapRadius cells (>= 0); on Found, out.waypoints =
+  /// [start, subgoals..., goal] with consecutive entries directly h-reachable, and
+  /// out.length is its exact octile length in cells (the optimal grid length).
+  PathStatus findPath(Cell start, Cell goal, SubgoalHierarchyWorkspace& workspace, GridPath& out,
+                      int snapRadius = kDefaultSnapRadius) const;
+  GridPath findPath(Cell start, Cell goal, SubgoalHierarchyWorkspace& workspace,
+                    int snapRadius = kDefaultSnapRadius) const {
+    GridPath path;
+    findPath(start, goal, workspace, path, snapRadius);
+    return path;
+  }
+  /// Same with world coordinates (Grid::worldToCell of each point).
+  GridPath findPath(Vec2 start, Vec2 goal, SubgoalHierarchyWorkspace& workspace,
+                    int snapRadius = kDefaultSnapRadius) const {
+    return findPath(grid().worldToCell(start), grid().worldToCell(goal), workspace, snapRadius);
+  }
+
+ private:
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  /// An edge from a node to a node of higher rank.
+  struct UpEdge {
+    std::uint32_t target;
+    std::uint32_t midpoint;  // kNone for an original edge
+    std::uint32_t first;     // original: two-level edge low -> high; shortcut: midpoint's edge to the low end
+    std::uint32_t second;    // shortcut: midpoint's edge to the high end
+    double length;
+  };
+  class Builder;
+  PathStatus findPathInHierarchy(Cell start, Cell goal, SubgoalHierarchyWorkspace& ws, GridPath& out) const;
+  void chooseSearch();
+  void connect(Cell cell, std::uint32_t code, int side, SubgoalHierarchyWorkspace& ws) const;
+  void appendEdge(std::uint32_t edge, bool highToLow, SubgoalHierarchyWorkspace& ws, std::vector<Cell>& out) const;
+  void appendTwoLevelEdge(std::uint32_t from, std::uint32_t to, SubgoalHierarchyWorkspace& ws,
+                          std::vector<Cell>& out) const;
+
+  TwoLevelSubgoalGraph twoLevel_;
+  std::vector<std::uint32_t> nodeOfSubgoal_;  // per subgoal: its node, kNone for a local one
+  std::vector<std::uint32_t> subgoalOfNode_;  // per node (rank order)
+  std::vector<std::uint32_t> upOffsets_;      // nodeCount() + 1 entries into up_
+  std::vector<UpEdge> up_;
+  std::vector<std::uint32_t> lowEnd_;         // per upward edge: its lower node
+  std::size_t shortcutCount_ = 0;
+  bool searchesHierarchy_ = false;
+};
+
+}  // namespace sgrl

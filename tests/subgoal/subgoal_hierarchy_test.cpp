@@ -1,0 +1,98 @@
+// Subgoal hierarchy specifics (its queries are checked with the two-level graph's in
+// two_level_query_test.cpp): the automatic choice of search, determinism, and the forced
+// choices.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "../search/search_oracles.h"
+#include "sgrl/subgoal_hierarchy.h"
+
+namespace sgrl {
+namespace {
+
+// A perfect maze (randomised depth-first carving) of corridors 1 cell wide: a tree, the
+// case where A* with the octile heuristic wanders and the hierarchy climbs straight up.
+Grid perfectMaze(int cellsX, int cellsY, std::uint64_t seed) {
+  Grid grid(2 * cellsX + 1, 2 * cellsY + 1);
+  grid.setBlocked(CellRect{0, 0, grid.width(), grid.height()});
+  std::mt19937_64 random(seed);
+  std::vector<std::uint8_t> visited(static_cast<std::size_t>(cellsX * cellsY), 0);
+  std::vector<std::pair<int, int>> stack{{0, 0}};
+  visited[0] = 1;
+  grid.setBlocked(1, 1, false);
+  while (!stack.empty()) {
+    const auto [x, y] = stack.back();
+    std::vector<std::pair<int, int>> next;
+    for (const auto& [dx, dy] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+      const int nx = x + dx, ny = y + dy;
+      if (nx >= 0 && ny >= 0 && nx < cellsX && ny < cellsY && !visited[static_cast<std::size_t>(ny * cellsX + nx)])
+        next.push_back({nx, ny});
+    }
+    if (next.empty()) {
+      stack.pop_back();
+      continue;
+    }
+    const auto [nx, ny] = next[random() % next.size()];
+    visited[static_cast<std::size_t>(ny * cellsX + nx)] = 1;
+    grid.setBlocked(2 * x + 1 + (nx - x), 2 * y + 1 + (ny - y), false);
+    grid.setBlocked(2 * nx + 1, 2 * ny + 1, false);
+    stack.push_back({nx, ny});
+  }
+  return grid;
+}
+
+TEST(SubgoalHierarchy, AutomaticChoiceFollowsTheMap) {
+  const auto maze = SubgoalHierarchy::build(perfectMaze(60, 60, 3));
+  ASSERT_TRUE(maze.ok());
+  EXPECT_TRUE(maze->searchesHierarchy()) << "a maze should be searched through the hierarchy";
+  EXPECT_GT(maze->shortcutCount(), 0u);
+  Grid open(120, 120);
+  for (int i = 0; i < 12; ++i) open.setBlocked(CellRect{10 * i, 10 * i, 10 * i + 2, 10 * i + 2});
+  const auto sparse = SubgoalHierarchy::build(open);
+  ASSERT_TRUE(sparse.ok());
+  EXPECT_FALSE(sparse->searchesHierarchy()) << "A* should win on a nearly empty map";
+  EXPECT_EQ(sparse->shortcutCount(), 0u);
+}
+
+TEST(SubgoalHierarchy, ForcedTwoLevelBuildsNoHierarchyAndAnswersTheSame) {
+  const Grid grid = perfectMaze(30, 25, 8);
+  const auto viaHierarchy = SubgoalHierarchy::build(grid, {HierarchySearch::Hierarchy});
+  const auto viaTwoLevel = SubgoalHierarchy::build(grid, {HierarchySearch::TwoLevel});
+  ASSERT_TRUE(viaHierarchy.ok() && viaTwoLevel.ok());
+  EXPECT_TRUE(viaHierarchy->searchesHierarchy());
+  EXPECT_FALSE(viaTwoLevel->searchesHierarchy());
+  EXPECT_EQ(viaTwoLevel->nodeCount(), 0u);
+  SubgoalHierarchyWorkspace a, b;
+  for (const Cell s : test::randomFreeCells(grid, 8, 1)) {
+    const auto dist = test::dijkstraFrom(grid, s);
+    for (const Cell g : test::randomFreeCells(grid, 20, s.x * 31 + s.y)) {
+      const GridPath p = viaHierarchy->findPath(s, g, a), q = viaTwoLevel->findPath(s, g, b);
+      ASSERT_EQ(p.status, PathStatus::Found);
+      ASSERT_EQ(q.status, PathStatus::Found);
+      EXPECT_NEAR(p.length, dist[grid.index(g.x, g.y)], 1e-9 * std::max(1.0, p.length));
+      EXPECT_NEAR(q.length, dist[grid.index(g.x, g.y)], 1e-9 * std::max(1.0, q.length));
+    }
+  }
+}
+
+TEST(SubgoalHierarchy, BuildsAndAnswersDeterministically) {
+  const Grid grid = test::randomMap(140, 110, 0.2, 77, 10);
+  const auto first = SubgoalHierarchy::build(grid);
+  const auto second = SubgoalHierarchy::build(grid);
+  ASSERT_TRUE(first.ok() && second.ok());
+  EXPECT_EQ(first->searchesHierarchy(), second->searchesHierarchy());
+  EXPECT_EQ(first->shortcutCount(), second->shortcutCount());
+  for (std::uint32_t r = 0; r < first->nodeCount(); ++r) ASSERT_EQ(first->subgoalOfRank(r), second->subgoalOfRank(r));
+  SubgoalHierarchyWorkspace a, b;
+  const auto starts = test::randomFreeCells(grid, 40, 5), goals = test::randomFreeCells(grid, 40, 6);
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const GridPath p = first->findPath(starts[i], goals[i], a), q = second->findPath(starts[i], goals[i], b);
+    ASSERT_EQ(p.status, q.status);
+    EXPECT_EQ(p.waypoints, q.waypoints);
+  }
+}
+
+}  // namespace
+}  // namespace sgrl
