@@ -5,54 +5,33 @@
 // noisy machine. Timings are never asserted.
 #include <benchmark/benchmark.h>
 
-#include <map>
-#include <memory>
-#include <random>
 #include <string>
 
-#include "import/import_map.h"
-#include "import/scen.h"
+#include "bench_scenarios.h"
 #include "sgrl/subgoal_graph.h"
 #include "sgrl/subgoal_hierarchy.h"
 #include "sgrl/two_level_subgoal_graph.h"
-#include "test_paths.h"
 
 namespace {
 
 using namespace sgrl;
 
-struct Scenario {
-  Grid grid;
+struct Graphs {
   SubgoalGraph simple;
   TwoLevelSubgoalGraph twoLevel;
   SubgoalHierarchy hierarchy;
-  std::vector<std::pair<Cell, Cell>> queries;
 };
+using Scenario = bench::Scenario<Graphs>;
 
-// Loaded once per map and kept for the process.
 const Scenario* scenario(const std::string& name) {
-  static std::map<std::string, std::unique_ptr<Scenario>> cache;
-  auto& slot = cache[name];
-  if (!slot) {
-    const std::string path = test::mapPath("movingai/" + name);
-    if (path.empty()) return nullptr;
-    auto map = tools::importMap(path);
-    auto scen = tools::loadScen(path + ".scen");
-    if (!map || !scen) return nullptr;
-    auto s = std::make_unique<Scenario>();
-    s->grid = map->grid;
-    s->simple = std::move(*SubgoalGraph::build(s->grid));
-    s->twoLevel = std::move(*TwoLevelSubgoalGraph::build(s->grid));
-    s->hierarchy = std::move(*SubgoalHierarchy::build(s->grid));
-    for (const auto& q : scen->queries)
-      s->queries.push_back({tools::scenToGridCell(q.start, s->grid.height()), tools::scenToGridCell(q.goal, s->grid.height())});
-    slot = std::move(s);
-  }
-  return slot.get();
+  return bench::loadScenario<Graphs>(name, [](Scenario& s) {
+    s.simple = std::move(*SubgoalGraph::build(s.grid));
+    s.twoLevel = std::move(*TwoLevelSubgoalGraph::build(s.grid));
+    s.hierarchy = std::move(*SubgoalHierarchy::build(s.grid));
+  });
 }
 
-const char* const kMaps[] = {"den520d.map", "AR0011SR.map", "Boston_0_512.map", "brc202d.map",
-                             "8room_000.map", "random512-10-0.map", "maze512-1-0.map"};
+const auto& kMaps = bench::kScenarioMaps;
 
 std::string label(const Scenario& s, const char* map) {
   return std::string(map) + " subgoals=" + std::to_string(s.twoLevel.subgoalCount()) +
@@ -69,12 +48,7 @@ void BM_TwoLevelBuild(benchmark::State& state) {
 BENCHMARK(BM_TwoLevelBuild)->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
 
 void BM_TwoLevelBuildRandom1M(benchmark::State& state) {
-  Grid grid(1000, 1000);
-  std::mt19937_64 rng(7);
-  std::bernoulli_distribution blocked(0.2);
-  for (int y = 0; y < 1000; ++y)
-    for (int x = 0; x < 1000; ++x)
-      if (blocked(rng)) grid.setBlocked(x, y);
+  const Grid grid = bench::randomMillionCellMap();
   std::size_t subgoals = 0, global = 0;
   for (auto _ : state) {
     auto graph = TwoLevelSubgoalGraph::build(grid);

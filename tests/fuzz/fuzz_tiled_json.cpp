@@ -9,16 +9,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fuzz_check.h"
-#include "import/tiled_common.h"
-#include "import/tiled_import.h"
+#include "fuzz_tiled_contract.h"
 
 namespace {
 
 // A folder that does not exist: relative external tilesets never reach a real file.
 const std::string kMapSource = "/nonexistent-sgrl-fuzz/fuzz-input.tmj";
 const std::string kTilesetSource = "/nonexistent-sgrl-fuzz/fuzz-input.tsj";
-const std::string kMissingLayer = "fuzz-no-such-layer";
 
 /// The map's declared width and height if it is a finite JSON object map; else {-1, -1}.
 std::pair<std::int64_t, std::int64_t> declaredSize(std::string_view text) {
@@ -36,30 +33,14 @@ std::pair<std::int64_t, std::int64_t> declaredSize(std::string_view text) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace sgrl::fuzz;
-  const auto text = asText(data, size);
-
-  const auto result = sgrl::tools::parseTiledJson(text, kMapSource, {});
-  checkOkOrNamedError(result, kMapSource);
-  if (result.ok()) {
-    checkGrid(*result);
-    const auto [width, height] = declaredSize(text);
-    if (width >= 0)
-      check(result->width() == width && result->height() == height, "grid size differs from the map's width/height");
-  }
-
-  sgrl::tools::ImportOptions named;
-  named.tiledCollisionLayer = kMissingLayer;
-  named.tiledCollisionProperty = "solid";
-  const auto withLayer = sgrl::tools::parseTiledJson(text, kMapSource, named);
-  checkOkOrNamedError(withLayer, kMapSource);
-  if (withLayer.ok()) {
-    checkGrid(*withLayer);
-    check(text.find(kMissingLayer) != std::string_view::npos, "a collision layer absent from the text was found");
-  }
-
-  const auto tileset = sgrl::tools::detail::parseJsonTilesetText(text, kTilesetSource, "collision");
-  checkOkOrNamedError(tileset, kTilesetSource);
-  if (tileset.ok())
-    for (std::uint32_t id : *tileset) check(id <= sgrl::tools::detail::kTiledGidMask, "tileset tile id exceeds the GID mask");
+  checkTiledInput(
+      asText(data, size), kMapSource, kTilesetSource,
+      [](std::string_view text, const std::string& source, const sgrl::tools::ImportOptions& options) {
+        return sgrl::tools::parseTiledJson(text, source, options);
+      },
+      [](std::string_view text, const std::string& source, const char* property) {
+        return sgrl::tools::detail::parseJsonTilesetText(text, source, property);
+      },
+      declaredSize);
   return 0;
 }
