@@ -197,7 +197,9 @@ int runScenario(const ScenOptions& options, const Grid& grid, const tools::ScenF
     report["global_edges"] = graph->globalEdgeCount();
   }
   if constexpr (std::is_same_v<Graph, SubgoalHierarchy>) {
-    report["global_subgoals"] = graph->nodeCount();
+    report["global_subgoals"] = graph->twoLevel().globalSubgoalCount();
+    report["global_edges"] = graph->twoLevel().globalEdgeCount();
+    report["search"] = graph->searchesHierarchy() ? "hierarchy" : "two-level";  // chosen at build time
     report["shortcuts"] = graph->shortcutCount();
   }
 
