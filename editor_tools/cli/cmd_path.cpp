@@ -52,56 +52,6 @@ std::optional<Vec2> parsePoint(const std::string& text) {
 
 nlohmann::json cellJson(Cell c) { return nlohmann::json::array({c.x, c.y}); }
 
-template <class Graph, class Workspace>
-int answer(const PathOptions& options, const MapSource& source, const Grid& planning, Vec2 from, Vec2 to,
-           nlohmann::json& report);
-const char* kindName(const SubgoalGraph&);
-const char* kindName(const TwoLevelSubgoalGraph&);
-const char* kindName(const SubgoalHierarchy& graph);
-
-int run(const PathOptions& options) {
-  if (options.graph != "simple" && options.graph != "two-level" && options.graph != "hierarchy")
-    return badInput("--graph '" + options.graph + "' is not valid; expected simple, two-level or hierarchy");
-  const auto from = parsePoint(options.from);
-  if (!from) return badInput("--from '" + options.from + "' is not valid; expected world coordinates X,Y such as 10.5,3");
-  const auto to = parsePoint(options.to);
-  if (!to) return badInput("--to '" + options.to + "' is not valid; expected world coordinates X,Y such as 40,12.5");
-  if (options.snapRadius < 0 || options.snapRadius > 1000)
-    return badInput("--snap-radius " + std::to_string(options.snapRadius) + " is not valid; expected 0..1000 cells");
-  Result<MapSource> source = loadMapSource(options.map);
-  if (!source) return badInput(source.message());
-  const Grid& grid = source->map.grid;
-
-  nlohmann::json report;
-  report["map"] = source->map.sourcePath;
-  report["size"] = {grid.width(), grid.height()};
-  report["cell_size"] = grid.cellSize();
-
-  // Planning grid: obstacles plus alert cells (SPEC 3), or the raw map with --no-alert.
-  Grid planning = grid;
-  if (!options.noAlert) {
-    if (Status size = checkDistanceMapSize(grid); !size) return badInput(size.message());
-    const auto distanceStart = std::chrono::steady_clock::now();
-    const DistanceMap distances(grid);
-    const double distanceMs = millisecondsSince(distanceStart);
-    planning = planningGrid(distances, source->alert);
-    report["distance_map"] = {{"build_ms", distanceMs}, {"max_distance", distances.maxDistance()}};
-    report["alert"] = {{"robot_radius", source->alert.robotRadius},
-                       {"safety_distance", source->alert.safetyDistance},
-                       {"threshold", source->alert.threshold()},
-                       {"alert_cells", alertCellCount(distances, source->alert)}};
-  } else {
-    report["distance_map"] = nullptr;
-    report["alert"] = nullptr;
-  }
-
-  if (options.graph == "two-level")
-    return answer<TwoLevelSubgoalGraph, TwoLevelQueryWorkspace>(options, *source, planning, *from, *to, report);
-  if (options.graph == "hierarchy")
-    return answer<SubgoalHierarchy, SubgoalHierarchyWorkspace>(options, *source, planning, *from, *to, report);
-  return answer<SubgoalGraph, SubgoalQueryWorkspace>(options, *source, planning, *from, *to, report);
-}
-
 const char* kindName(const SubgoalGraph&) { return "simple"; }
 const char* kindName(const TwoLevelSubgoalGraph&) { return "two-level"; }
 const char* kindName(const SubgoalHierarchy& graph) {
@@ -210,6 +160,49 @@ int answer(const PathOptions& options, const MapSource& source, const Grid& plan
   }
   std::printf("H-time:     %.2f us (median of %zu queries)\n", hTimeUs, times.size());
   return kExitOk;
+}
+
+int run(const PathOptions& options) {
+  if (options.graph != "simple" && options.graph != "two-level" && options.graph != "hierarchy")
+    return badInput("--graph '" + options.graph + "' is not valid; expected simple, two-level or hierarchy");
+  const auto from = parsePoint(options.from);
+  if (!from) return badInput("--from '" + options.from + "' is not valid; expected world coordinates X,Y such as 10.5,3");
+  const auto to = parsePoint(options.to);
+  if (!to) return badInput("--to '" + options.to + "' is not valid; expected world coordinates X,Y such as 40,12.5");
+  if (options.snapRadius < 0 || options.snapRadius > 1000)
+    return badInput("--snap-radius " + std::to_string(options.snapRadius) + " is not valid; expected 0..1000 cells");
+  Result<MapSource> source = loadMapSource(options.map);
+  if (!source) return badInput(source.message());
+  const Grid& grid = source->map.grid;
+
+  nlohmann::json report;
+  report["map"] = source->map.sourcePath;
+  report["size"] = {grid.width(), grid.height()};
+  report["cell_size"] = grid.cellSize();
+
+  // Planning grid: obstacles plus alert cells (SPEC 3), or the raw map with --no-alert.
+  Grid planning = grid;
+  if (!options.noAlert) {
+    if (Status size = checkDistanceMapSize(grid); !size) return badInput(size.message());
+    const auto distanceStart = std::chrono::steady_clock::now();
+    const DistanceMap distances(grid);
+    const double distanceMs = millisecondsSince(distanceStart);
+    planning = planningGrid(distances, source->alert);
+    report["distance_map"] = {{"build_ms", distanceMs}, {"max_distance", distances.maxDistance()}};
+    report["alert"] = {{"robot_radius", source->alert.robotRadius},
+                       {"safety_distance", source->alert.safetyDistance},
+                       {"threshold", source->alert.threshold()},
+                       {"alert_cells", alertCellCount(distances, source->alert)}};
+  } else {
+    report["distance_map"] = nullptr;
+    report["alert"] = nullptr;
+  }
+
+  if (options.graph == "two-level")
+    return answer<TwoLevelSubgoalGraph, TwoLevelQueryWorkspace>(options, *source, planning, *from, *to, report);
+  if (options.graph == "hierarchy")
+    return answer<SubgoalHierarchy, SubgoalHierarchyWorkspace>(options, *source, planning, *from, *to, report);
+  return answer<SubgoalGraph, SubgoalQueryWorkspace>(options, *source, planning, *from, *to, report);
 }
 
 const CommandRegistration registration{

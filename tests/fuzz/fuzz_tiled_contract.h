@@ -19,7 +19,7 @@ namespace sgrl::fuzz {
 /// map is infinite), read independently of the importer.
 template <class ParseMap, class ParseTileset, class DeclaredSize>
 void checkTiledInput(std::string_view text, const std::string& mapSource, const std::string& tilesetSource,
-                     ParseMap&& parseMap, ParseTileset&& parseTileset, DeclaredSize&& declaredSize) {
+                     ParseMap parseMap, ParseTileset parseTileset, DeclaredSize declaredSize) {
   static const std::string kMissingLayer = "fuzz-no-such-layer";
   const auto result = parseMap(text, mapSource, sgrl::tools::ImportOptions{});
   checkOkOrNamedError(result, mapSource);

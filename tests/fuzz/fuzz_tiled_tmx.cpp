@@ -31,15 +31,7 @@ std::pair<std::int64_t, std::int64_t> declaredSize(std::string_view text) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace sgrl::fuzz;
-  checkTiledInput(
-      asText(data, size), kMapSource, kTilesetSource,
-      [](std::string_view text, const std::string& source, const sgrl::tools::ImportOptions& options) {
-        return sgrl::tools::parseTiledTmx(text, source, options);
-      },
-      [](std::string_view text, const std::string& source, const char* property) {
-        return sgrl::tools::detail::parseTsxTilesetText(text, source, property);
-      },
-      declaredSize);
+  sgrl::fuzz::checkTiledInput(sgrl::fuzz::asText(data, size), kMapSource, kTilesetSource, sgrl::tools::parseTiledTmx,
+                              sgrl::tools::detail::parseTsxTilesetText, declaredSize);
   return 0;
 }

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <thread>
 
 #include "../search/search_oracles.h"
+#include "concurrent_queries.h"
 #include "sgrl/grid_astar.h"
 #include "sgrl/subgoal_graph.h"
 
@@ -155,25 +155,12 @@ TEST(SubgoalQuery, ConcurrentQueriesMatchSerial) {
   std::vector<GridPath> serial(starts.size());
   SubgoalQueryWorkspace ws;
   for (std::size_t i = 0; i < starts.size(); ++i) serial[i] = built->findPath(starts[i], goals[i], ws);
-  constexpr int kThreads = 4;
-  std::vector<std::vector<GridPath>> parallel(kThreads, std::vector<GridPath>(starts.size()));
-  std::vector<std::thread> threads;
-  for (int t = 0; t < kThreads; ++t)
-    threads.emplace_back([&, t] {
-      SubgoalQueryWorkspace own;
-      for (std::size_t k = 0; k < starts.size(); ++k) {
-        // A different order per thread: strides coprime to 200 visit every query once.
-        static constexpr std::size_t kStrides[kThreads] = {7, 11, 13, 17};
-        const std::size_t i = (k * kStrides[t] + static_cast<std::size_t>(t)) % starts.size();
-        parallel[t][i] = built->findPath(starts[i], goals[i], own);
-      }
-    });
-  for (auto& thread : threads) thread.join();
-  for (int t = 0; t < kThreads; ++t)
+  const auto parallel = test::findPathsConcurrently<SubgoalQueryWorkspace>(*built, starts, goals);
+  for (const auto& results : parallel)
     for (std::size_t i = 0; i < starts.size(); ++i) {
-      ASSERT_EQ(parallel[t][i].status, serial[i].status);
-      ASSERT_EQ(parallel[t][i].length, serial[i].length);
-      ASSERT_EQ(parallel[t][i].waypoints, serial[i].waypoints);
+      ASSERT_EQ(results[i].status, serial[i].status);
+      ASSERT_EQ(results[i].length, serial[i].length);
+      ASSERT_EQ(results[i].waypoints, serial[i].waypoints);
     }
 }
 

@@ -9,10 +9,10 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
-#include <thread>
 #include <type_traits>
 
 #include "../search/search_oracles.h"
+#include "concurrent_queries.h"
 #include "import/import_map.h"
 #include "import/scen.h"
 #include "sgrl/grid_astar.h"
@@ -315,19 +315,7 @@ TYPED_TEST(SubgoalLevelsQuery, ConcurrentQueriesMatchSerial) {
   std::vector<GridPath> serial(starts.size());
   typename Kind::Workspace ws;
   for (std::size_t i = 0; i < starts.size(); ++i) serial[i] = built->findPath(starts[i], goals[i], ws);
-  constexpr int kThreads = 4;
-  std::vector<std::vector<GridPath>> parallel(kThreads, std::vector<GridPath>(starts.size()));
-  std::vector<std::thread> threads;
-  for (int t = 0; t < kThreads; ++t)
-    threads.emplace_back([&, t] {
-      typename Kind::Workspace own;
-      static constexpr std::size_t kStrides[kThreads] = {7, 11, 13, 17};
-      for (std::size_t k = 0; k < starts.size(); ++k) {
-        const std::size_t i = (k * kStrides[t] + static_cast<std::size_t>(t)) % starts.size();
-        parallel[t][i] = built->findPath(starts[i], goals[i], own);
-      }
-    });
-  for (auto& thread : threads) thread.join();
+  const auto parallel = test::findPathsConcurrently<typename Kind::Workspace>(*built, starts, goals);
   GridAStarWorkspace aws;
   for (std::size_t i = 0; i < starts.size(); ++i) {
     const GridPath truth = gridAStar(grid, starts[i], goals[i], aws);
@@ -335,10 +323,10 @@ TYPED_TEST(SubgoalLevelsQuery, ConcurrentQueriesMatchSerial) {
     if (truth.found()) {
       EXPECT_NEAR(serial[i].length, truth.length, 1e-9 * std::max(1.0, truth.length));
     }
-    for (int t = 0; t < kThreads; ++t) {
-      ASSERT_EQ(parallel[t][i].status, serial[i].status);
-      ASSERT_EQ(parallel[t][i].length, serial[i].length);
-      ASSERT_EQ(parallel[t][i].waypoints, serial[i].waypoints);
+    for (const auto& results : parallel) {
+      ASSERT_EQ(results[i].status, serial[i].status);
+      ASSERT_EQ(results[i].length, serial[i].length);
+      ASSERT_EQ(results[i].waypoints, serial[i].waypoints);
     }
   }
 }

@@ -23,7 +23,7 @@ constexpr std::size_t kWitnessSettleLimit = 100;
 // per second here): a base plus some per global subgoal. Grid-like global levels (large
 // random maps) densify as they are contracted and would take minutes; past the budget
 // the hierarchy is dropped and the two-level search used instead. Measured need: 8room
-// 4.6 M, Boston 3.8 M, maze512 0.4 M; random512 needs over 100 M.
+// 3.5 M, Boston 1.8 M, brc202d 0.3 M, maze512 0.3 M; random512 needs over 100 M.
 constexpr std::size_t kWorkPerNode = 100;
 constexpr std::size_t kWorkBase = 6'000'000;
 // Query pairs sampled at build time to choose between the two searches (seeded, so the
@@ -145,22 +145,23 @@ class SubgoalHierarchy::Builder {
     arcs_[from].push_back({to, mid, length});
   }
 
-  void contract(std::uint32_t v, std::uint32_t rank) {
-    shortcutsOf(v, scratch_);
+  // Contracts v with the shortcuts its priority has just computed (no edit since).
+  void contract(std::uint32_t v, std::uint32_t rank, const std::vector<Shortcut>& shortcuts) {
     rank_[v] = rank;
     contracted_[v] = 1;
-    upArcs_[v] = arcs_[v];
-    for (const Arc& arc : arcs_[v]) {
+    upArcs_[v] = std::move(arcs_[v]);
+    arcs_[v].clear();
+    for (const Arc& arc : upArcs_[v]) {
       auto& list = arcs_[arc.to];
       list.erase(std::remove_if(list.begin(), list.end(), [&](const Arc& a) { return a.to == v; }), list.end());
       ++deletedNeighbours_[arc.to];
     }
-    for (const Shortcut& s : scratch_) {
+    for (const Shortcut& s : shortcuts) {
       addOrShorten(s.from, s.to, v, s.length);
       addOrShorten(s.to, s.from, v, s.length);
     }
-    std::vector<Arc>().swap(arcs_[v]);
   }
+
 
   bool contractAll() {
     using Entry = std::pair<int, std::uint32_t>;  // (priority, node): lowest first, ties by index
@@ -179,7 +180,7 @@ class SubgoalHierarchy::Builder {
         queue.push({now, v});
         continue;
       }
-      contract(v, rank++);
+      contract(v, rank++, scratch_);  // scratch_: v's shortcuts from priority(v)
       if (work_ > workBudget_) return false;
     }
     return true;
