@@ -54,8 +54,8 @@ nlohmann::json cellJson(Cell c) { return nlohmann::json::array({c.x, c.y}); }
 
 const char* kindName(const SubgoalGraph&) { return "simple"; }
 const char* kindName(const TwoLevelSubgoalGraph&) { return "two-level"; }
-const char* kindName(const SubgoalHierarchy& graph) {
-  return graph.searchesHierarchy() ? "hierarchy" : "hierarchy (two-level A* chosen)";
+std::string kindName(const SubgoalHierarchy& graph) {
+  return std::string("hierarchy (") + hierarchySearchName(graph.search()) + " search)";
 }
 
 template <class Graph, class Workspace>
@@ -146,7 +146,7 @@ int answer(const PathOptions& options, const MapSource& source, const Grid& plan
                 report["alert"]["alert_cells"].get<std::size_t>(), source.alert.threshold(),
                 source.alert.robotRadius, source.alert.safetyDistance);
   }
-  std::printf("graph:      %s subgoal graph, %zu subgoals, %zu edges, built in %.2f ms\n", kindName(*graph),
+  std::printf("graph:      %s subgoal graph, %zu subgoals, %zu edges, built in %.2f ms\n", std::string(kindName(*graph)).c_str(),
               graph->subgoalCount(), graph->edgeCount(), buildMs);
   std::printf("query:      cell %d,%d%s -> cell %d,%d%s: %s\n", path.start.x, path.start.y,
               path.startSnapped ? " (snapped)" : "", path.goal.x, path.goal.y, path.goalSnapped ? " (snapped)" : "",

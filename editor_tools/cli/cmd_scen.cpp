@@ -199,7 +199,8 @@ int runScenario(const ScenOptions& options, const Grid& grid, const tools::ScenF
   if constexpr (std::is_same_v<Graph, SubgoalHierarchy>) {
     report["global_subgoals"] = graph->twoLevel().globalSubgoalCount();
     report["global_edges"] = graph->twoLevel().globalEdgeCount();
-    report["search"] = graph->searchesHierarchy() ? "hierarchy" : "two-level";  // chosen at build time
+    report["search"] = hierarchySearchName(graph->search());  // chosen at build time
+    report["distance_table_bytes"] = graph->distanceTableBytes();
     report["shortcuts"] = graph->shortcutCount();
   }
 

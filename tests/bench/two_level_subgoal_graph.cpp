@@ -101,7 +101,7 @@ void BM_HierarchyFindPathRefined(benchmark::State& state) {
   const Scenario* s = scenario(kMaps[state.range(0)]);
   if (!s) return state.SkipWithError("shared maps not present");
   findPathLoop<SubgoalHierarchy, SubgoalHierarchyWorkspace>(state, s->hierarchy, *s, true);
-  state.SetLabel(std::string(kMaps[state.range(0)]) + (s->hierarchy.searchesHierarchy() ? " (hierarchy)" : " (two-level A*)"));
+  state.SetLabel(std::string(kMaps[state.range(0)]) + " (" + hierarchySearchName(s->hierarchy.search()) + ")");
 }
 BENCHMARK(BM_HierarchyFindPathRefined)->DenseRange(0, 6)->Unit(benchmark::kMicrosecond);
 

@@ -72,7 +72,7 @@ foreach(kind two-level hierarchy)
   endif()
 endforeach()
 string(JSON search GET "${out}" search)  # the hierarchy reports the search it chose
-if(NOT search STREQUAL "hierarchy" AND NOT search STREQUAL "two-level")
+if(NOT search MATCHES "^(hierarchy|two-level|distance-table)$")
   message(FATAL_ERROR "sgrl scen --graph hierarchy: search '${search}'\n${out}")
 endif()
 expect_bad_input("--graph" scen "${MAP}" "${MAP}.scen" --graph fancy)

@@ -3,6 +3,7 @@
 // choices.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -44,16 +45,65 @@ Grid perfectMaze(int cellsX, int cellsY, std::uint64_t seed) {
 }
 
 TEST(SubgoalHierarchy, AutomaticChoiceFollowsTheMap) {
-  const auto maze = SubgoalHierarchy::build(perfectMaze(60, 60, 3));
+  // Without a distance table: the hierarchy on a maze, two-level A* on an open map.
+  SubgoalHierarchySettings noTable;
+  noTable.distanceTableByteLimit = 0;
+  const auto maze = SubgoalHierarchy::build(perfectMaze(60, 60, 3), noTable);
   ASSERT_TRUE(maze.ok());
-  EXPECT_TRUE(maze->searchesHierarchy()) << "a maze should be searched through the hierarchy";
+  EXPECT_EQ(maze->search(), HierarchySearch::Hierarchy) << "a maze should be searched through the hierarchy";
   EXPECT_GT(maze->shortcutCount(), 0u);
+  EXPECT_EQ(maze->distanceTableBytes(), 0u);
   Grid open(120, 120);
   for (int i = 0; i < 12; ++i) open.setBlocked(CellRect{10 * i, 10 * i, 10 * i + 2, 10 * i + 2});
-  const auto sparse = SubgoalHierarchy::build(open);
+  const auto sparse = SubgoalHierarchy::build(open, noTable);
   ASSERT_TRUE(sparse.ok());
-  EXPECT_FALSE(sparse->searchesHierarchy()) << "A* should win on a nearly empty map";
+  EXPECT_EQ(sparse->search(), HierarchySearch::TwoLevel) << "A* should win on a nearly empty map";
   EXPECT_EQ(sparse->shortcutCount(), 0u);
+}
+
+TEST(SubgoalHierarchy, AutomaticChoiceTakesTheDistanceTableWhenItFits) {
+  const Grid grid = perfectMaze(12, 10, 4);
+  const auto fits = SubgoalHierarchy::build(grid);
+  ASSERT_TRUE(fits.ok());
+  const std::size_t global = fits->twoLevel().globalSubgoalCount();
+  ASSERT_GT(global, 10u);
+  EXPECT_EQ(fits->search(), HierarchySearch::DistanceTable);
+  EXPECT_EQ(fits->distanceTableBytes(), global * global * 10);
+  EXPECT_EQ(fits->shortcutCount(), 0u);
+
+  // One byte under what the table needs: Automatic searches instead, a forced table fails
+  // with an error that names the limit and the fix.
+  SubgoalHierarchySettings tight;
+  tight.distanceTableByteLimit = global * global * 10 - 1;
+  const auto searched = SubgoalHierarchy::build(grid, tight);
+  ASSERT_TRUE(searched.ok());
+  EXPECT_NE(searched->search(), HierarchySearch::DistanceTable);
+  tight.search = HierarchySearch::DistanceTable;
+  const auto refused = SubgoalHierarchy::build(grid, tight);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.message().find("distanceTableByteLimit"), std::string::npos) << refused.message();
+  EXPECT_NE(refused.message().find("raise the limit"), std::string::npos) << refused.message();
+
+  // The table and the searches agree with Dijkstra, across two disconnected mazes too.
+  Grid twoMazes = perfectMaze(12, 10, 5);
+  twoMazes.setBlocked(CellRect{0, 10, twoMazes.width(), 11});
+  const auto table = SubgoalHierarchy::build(twoMazes);
+  ASSERT_TRUE(table.ok());
+  ASSERT_EQ(table->search(), HierarchySearch::DistanceTable);
+  SubgoalHierarchyWorkspace ws;
+  for (const Cell s : test::randomFreeCells(twoMazes, 10, 9)) {
+    const auto dist = test::dijkstraFrom(twoMazes, s);
+    for (const Cell g : test::randomFreeCells(twoMazes, 30, s.x * 7 + s.y)) {
+      const GridPath p = table->findPath(s, g, ws);
+      const double truth = dist[twoMazes.index(g.x, g.y)];
+      if (std::isinf(truth)) {
+        EXPECT_EQ(p.status, PathStatus::Unreachable);
+      } else {
+        ASSERT_EQ(p.status, PathStatus::Found);
+        EXPECT_NEAR(p.length, truth, 1e-9 * std::max(1.0, truth));
+      }
+    }
+  }
 }
 
 TEST(SubgoalHierarchy, ForcedTwoLevelBuildsNoHierarchyAndAnswersTheSame) {
@@ -61,8 +111,8 @@ TEST(SubgoalHierarchy, ForcedTwoLevelBuildsNoHierarchyAndAnswersTheSame) {
   const auto viaHierarchy = SubgoalHierarchy::build(grid, {HierarchySearch::Hierarchy});
   const auto viaTwoLevel = SubgoalHierarchy::build(grid, {HierarchySearch::TwoLevel});
   ASSERT_TRUE(viaHierarchy.ok() && viaTwoLevel.ok());
-  EXPECT_TRUE(viaHierarchy->searchesHierarchy());
-  EXPECT_FALSE(viaTwoLevel->searchesHierarchy());
+  EXPECT_EQ(viaHierarchy->search(), HierarchySearch::Hierarchy);
+  EXPECT_EQ(viaTwoLevel->search(), HierarchySearch::TwoLevel);
   EXPECT_EQ(viaTwoLevel->nodeCount(), 0u);
   SubgoalHierarchyWorkspace a, b;
   for (const Cell s : test::randomFreeCells(grid, 8, 1)) {
@@ -82,7 +132,7 @@ TEST(SubgoalHierarchy, BuildsAndAnswersDeterministically) {
   const auto first = SubgoalHierarchy::build(grid);
   const auto second = SubgoalHierarchy::build(grid);
   ASSERT_TRUE(first.ok() && second.ok());
-  EXPECT_EQ(first->searchesHierarchy(), second->searchesHierarchy());
+  EXPECT_EQ(first->search(), second->search());
   EXPECT_EQ(first->shortcutCount(), second->shortcutCount());
   for (std::uint32_t r = 0; r < first->nodeCount(); ++r) ASSERT_EQ(first->subgoalOfRank(r), second->subgoalOfRank(r));
   SubgoalHierarchyWorkspace a, b;

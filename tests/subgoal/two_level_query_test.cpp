@@ -100,28 +100,42 @@ void expectOptimalDirectSequence(const Grid& grid, const Graph& graph, Cell s, C
   EXPECT_NEAR(*refinedLength, truth, 1e-9 * std::max(1.0, truth));
 }
 
-// The graph kinds under test: the two-level graph, and the hierarchy forced to search its
-// contraction hierarchy (Automatic would pick two-level A* on many small maps).
+// The graph kinds under test: the two-level graph, the hierarchy forced to search its
+// contraction hierarchy (Automatic would pick the table or two-level A* on small maps),
+// and the hierarchy forced to use its distance table.
 struct TwoLevelKind {
   using Graph = TwoLevelSubgoalGraph;
   using Workspace = TwoLevelQueryWorkspace;
+  static constexpr const char* kName = "TwoLevel";
   static Result<Graph> build(const Grid& grid) { return Graph::build(grid); }
 };
 struct HierarchyKind {
   using Graph = SubgoalHierarchy;
   using Workspace = SubgoalHierarchyWorkspace;
+  static constexpr const char* kName = "Hierarchy";
+  static constexpr HierarchySearch kSearch = HierarchySearch::Hierarchy;
+  static Result<Graph> build(const Grid& grid) { return Graph::build(grid, SubgoalHierarchySettings{kSearch}); }
+};
+struct DistanceTableKind {
+  using Graph = SubgoalHierarchy;
+  using Workspace = SubgoalHierarchyWorkspace;
+  static constexpr const char* kName = "DistanceTable";
+  static constexpr HierarchySearch kSearch = HierarchySearch::DistanceTable;
+  // The largest random maps here have over 10,000 global subgoals (a table of gigabytes):
+  // those are built with the automatic choice instead, which must fall back correctly.
   static Result<Graph> build(const Grid& grid) {
-    return Graph::build(grid, SubgoalHierarchySettings{HierarchySearch::Hierarchy});
+    Result<Graph> table = Graph::build(grid, SubgoalHierarchySettings{kSearch});
+    return table.ok() ? std::move(table) : Graph::build(grid);
   }
 };
 template <class Kind>
 class SubgoalLevelsQuery : public ::testing::Test {};
-using Kinds = ::testing::Types<TwoLevelKind, HierarchyKind>;
+using Kinds = ::testing::Types<TwoLevelKind, HierarchyKind, DistanceTableKind>;
 class KindName {
  public:
   template <class T>
   static std::string GetName(int) {
-    return std::is_same_v<T, TwoLevelKind> ? "TwoLevel" : "Hierarchy";
+    return T::kName;
   }
 };
 TYPED_TEST_SUITE(SubgoalLevelsQuery, Kinds, KindName);
@@ -167,7 +181,7 @@ TYPED_TEST(SubgoalLevelsQuery, EverySubgoalToEveryCellOnPillarAndRoomMaps) {
     if constexpr (std::is_same_v<Kind, TwoLevelKind>)
       EXPECT_LT(built->globalSubgoalCount(), built->subgoalCount()) << "some subgoal should be local";
     else
-      EXPECT_TRUE(built->searchesHierarchy());
+      EXPECT_EQ(built->search(), Kind::kSearch);
     typename Kind::Workspace ws;
     for (std::uint32_t id = 0; id < built->subgoalCount(); id += 3) {
       const Cell s = built->subgoal(id);

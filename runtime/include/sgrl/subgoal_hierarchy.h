@@ -24,6 +24,14 @@
 // graph's edge (an original edge) or the midpoint node and its two halves (a shortcut;
 // both halves are upward edges of the midpoint).
 //
+// Distance table (docs/subgoal-hierarchy.md): when the global level is small enough for
+// its memory limit, the build instead stores the shortest distance and the first edge
+// between every pair of global subgoals (10 bytes a pair). A query then needs no search:
+// it connects start and goal to their global subgoals (their frontiers, as above) and
+// takes the least start cost + table distance + goal cost over frontier pairs, most of
+// which octile lower bounds rule out without reading the table; the answer is read off
+// the first-edge table and expanded as above.
+//
 // Thread safety: a built hierarchy is immutable; any number of threads may query it at
 // once, each with its own SubgoalHierarchyWorkspace.
 
@@ -78,6 +86,23 @@ class SubgoalHierarchyWorkspace {
     std::uint32_t subgoal;
     double cost;
   };
+  /// Distance-table search: a global node of one side's frontier, its cheapest cost
+  /// from the start (to the goal), how that was reached, and its octile lower bound on
+  /// any route through it.
+  struct FrontierEntry {
+    std::uint32_t node;
+    std::uint32_t via;      // local subgoal passed, or none
+    std::uint32_t viaEdge;  // two-level edge from via to the node's subgoal
+    Cell cell;
+    double cost;
+    double bound;
+  };
+  /// Local-only route (no global subgoal): start side contact a, goal side contact b.
+  struct LocalRoute {
+    double cost;
+    std::uint32_t a, b;
+  };
+  std::vector<FrontierEntry> frontier_[2];
   void prepare(std::size_t nodeCount, std::size_t subgoalCount);
   std::vector<Node> nodes_;
   std::vector<GoalContactMark> goalContacts_;
@@ -97,13 +122,24 @@ class SubgoalHierarchyWorkspace {
 
 /// How a SubgoalHierarchy answers queries.
 enum class HierarchySearch {
-  Automatic,  ///< the search that did less work on 64 seeded random queries at build time
-  Hierarchy,  ///< always the hierarchy (unless its contraction exceeded the work budget)
-  TwoLevel,   ///< always two-level A* (no contraction is done)
+  Automatic,      ///< the distance table when it fits its memory limit, else the one of
+                  ///< Hierarchy and TwoLevel that did less work on 64 seeded random queries
+  Hierarchy,      ///< always the hierarchy (unless its contraction exceeded the work budget)
+  TwoLevel,       ///< always two-level A* (no contraction is done)
+  DistanceTable,  ///< always the distance table (the build fails when it exceeds its limit)
 };
+
+/// Name of a search as the tools print it: "automatic", "hierarchy", "two-level",
+/// "distance-table".
+const char* hierarchySearchName(HierarchySearch search);
 
 struct SubgoalHierarchySettings {
   HierarchySearch search = HierarchySearch::Automatic;
+  /// Memory the distance table may take, in bytes: 10 per ordered pair of global
+  /// subgoals (a double distance and a 16-bit first edge), so the default 16 MiB allows
+  /// up to 1,326 global subgoals. 0 never builds a table under Automatic. Limits: any;
+  /// tables need fewer than 65,535 global subgoals in any case.
+  std::size_t distanceTableByteLimit = std::size_t{16} << 20;
 };
 
 class SubgoalHierarchy {
@@ -124,10 +160,13 @@ class SubgoalHierarchy {
   /// Global subgoals (the nodes of the hierarchy).
   std::size_t nodeCount() const { return subgoalOfNode_.size(); }
   std::size_t shortcutCount() const { return shortcutCount_; }
-  /// True when queries search the hierarchy; false when the build found that plain
-  /// two-level A* does less work on this map (or the contraction exceeded its work
-  /// budget), in which case queries run TwoLevelSubgoalGraph::findPath.
-  bool searchesHierarchy() const { return searchesHierarchy_; }
+  /// The search queries use (never Automatic): the distance table, the hierarchy, or
+  /// plain two-level A* (TwoLevelSubgoalGraph::findPath) when the build found that it does
+  /// less work on this map or the contraction exceeded its work budget.
+  HierarchySearch search() const { return search_; }
+  bool searchesHierarchy() const { return search_ == HierarchySearch::Hierarchy; }
+  /// Bytes of the distance table (0 unless search() is DistanceTable).
+  std::size_t distanceTableBytes() const;
   /// Subgoal id of the node of rank r (0 = contracted first).
   std::uint32_t subgoalOfRank(std::uint32_t rank) const { return subgoalOfNode_[rank]; }
   /// Bytes held, the two-level graph included.
@@ -162,7 +201,24 @@ class SubgoalHierarchy {
     double length;
   };
   class Builder;
+  static constexpr std::uint16_t kNoSlot = 0xFFFFu;
   PathStatus findPathInHierarchy(Cell start, Cell goal, SubgoalHierarchyWorkspace& ws, GridPath& out) const;
+  PathStatus findPathInTable(Cell start, Cell goal, SubgoalHierarchyWorkspace& ws, GridPath& out) const;
+  void buildDistanceTable();
+  /// Cheapest route from the start contacts to the goal contacts through local subgoals
+  /// alone (a == b, or a-b a two-level edge between locals) among those no longer than
+  /// bound (cells); cost +inf when none. Marks the goal side's local contacts in ws.
+  SubgoalHierarchyWorkspace::LocalRoute bestLocalRoute(SubgoalHierarchyWorkspace& ws, Cell start, Cell goal,
+                                                       double bound) const;
+  void appendLocalRoute(const SubgoalHierarchyWorkspace::LocalRoute& route, Cell start, SubgoalHierarchyWorkspace& ws,
+                        std::vector<Cell>& out) const;
+  /// The waypoints after the start up to a start-side seed node (through its local
+  /// subgoal via, if any; the start itself is not repeated), and after a goal-side seed
+  /// node on to its via.
+  void appendSeedToStart(Cell start, std::uint32_t node, std::uint32_t via, std::uint32_t viaEdge,
+                         SubgoalHierarchyWorkspace& ws, std::vector<Cell>& out) const;
+  void appendSeedToGoal(std::uint32_t via, std::uint32_t viaEdge, SubgoalHierarchyWorkspace& ws,
+                        std::vector<Cell>& out) const;
   void chooseSearch();
   void connect(Cell cell, std::uint32_t code, int side, SubgoalHierarchyWorkspace& ws) const;
   void appendEdge(std::uint32_t edge, bool highToLow, SubgoalHierarchyWorkspace& ws, std::vector<Cell>& out) const;
@@ -176,7 +232,13 @@ class SubgoalHierarchy {
   std::vector<UpEdge> up_;
   std::vector<std::uint32_t> lowEnd_;         // per upward edge: its lower node
   std::size_t shortcutCount_ = 0;
-  bool searchesHierarchy_ = false;
+  // Distance table over the global subgoals (nodes in subgoal id order), row-major by
+  // the node a route starts from: its length and the slot, among the start node's global
+  // edges in the two-level graph, of the first edge of a shortest route (kNoSlot: none,
+  // or the same node).
+  std::vector<double> tableDistance_;
+  std::vector<std::uint16_t> tableFirstSlot_;
+  HierarchySearch search_ = HierarchySearch::TwoLevel;
 };
 
 }  // namespace sgrl

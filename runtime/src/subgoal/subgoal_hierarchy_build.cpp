@@ -258,10 +258,28 @@ Result<SubgoalHierarchy> SubgoalHierarchy::build(const Grid& planningGrid, const
   if (!twoLevel) return Error{twoLevel.message()};
   SubgoalHierarchy hierarchy;
   hierarchy.twoLevel_ = std::move(*twoLevel);
-  hierarchy.searchesHierarchy_ = settings.search != HierarchySearch::TwoLevel && Builder(hierarchy).run() &&
-                                 hierarchy.up_.size() < SubgoalHierarchyWorkspace::kSeedFlag;
-  if (hierarchy.searchesHierarchy_ && settings.search == HierarchySearch::Automatic) hierarchy.chooseSearch();
-  if (!hierarchy.searchesHierarchy_) {
+
+  // The distance table answers without a search, so it is preferred whenever it fits.
+  const std::size_t globalCount = hierarchy.twoLevel_.globalSubgoalCount();
+  const std::size_t tableBytes = globalCount * globalCount * (sizeof(double) + sizeof(std::uint16_t));
+  const bool tableFits = globalCount < kNoSlot && tableBytes <= settings.distanceTableByteLimit;
+  if (settings.search == HierarchySearch::DistanceTable && !tableFits) {
+    return Error{"the distance table of " + std::to_string(globalCount) + " global subgoals needs " +
+                 std::to_string(tableBytes) + " bytes, over distanceTableByteLimit = " +
+                 std::to_string(settings.distanceTableByteLimit) +
+                 " (and it needs fewer than 65535 global subgoals): raise the limit or use HierarchySearch::Automatic"};
+  }
+  if (settings.search == HierarchySearch::DistanceTable || (settings.search == HierarchySearch::Automatic && tableFits)) {
+    hierarchy.buildDistanceTable();
+    hierarchy.search_ = HierarchySearch::DistanceTable;
+    return hierarchy;
+  }
+
+  const bool contracted = settings.search != HierarchySearch::TwoLevel && Builder(hierarchy).run() &&
+                          hierarchy.up_.size() < SubgoalHierarchyWorkspace::kSeedFlag;
+  hierarchy.search_ = contracted ? HierarchySearch::Hierarchy : HierarchySearch::TwoLevel;
+  if (contracted && settings.search == HierarchySearch::Automatic) hierarchy.chooseSearch();
+  if (hierarchy.search_ == HierarchySearch::TwoLevel) {
     hierarchy.nodeOfSubgoal_.clear();
     hierarchy.subgoalOfNode_.clear();
     hierarchy.upOffsets_.clear();
@@ -299,14 +317,14 @@ void SubgoalHierarchy::chooseSearch() {
     findPath(*a, *b, ws, path, 0);
     hierarchyWork += ws.expandedCount();
   }
-  searchesHierarchy_ = hierarchyWork < twoLevelWork;
+  search_ = hierarchyWork < twoLevelWork ? HierarchySearch::Hierarchy : HierarchySearch::TwoLevel;
 }
 
 std::size_t SubgoalHierarchy::memoryBytes() const {
   return twoLevel_.memoryBytes() +
          (nodeOfSubgoal_.capacity() + subgoalOfNode_.capacity() + upOffsets_.capacity() + lowEnd_.capacity()) *
              sizeof(std::uint32_t) +
-         up_.capacity() * sizeof(UpEdge);
+         up_.capacity() * sizeof(UpEdge) + distanceTableBytes();
 }
 
 }  // namespace sgrl

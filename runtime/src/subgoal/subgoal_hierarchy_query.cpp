@@ -35,6 +35,7 @@ void SubgoalHierarchyWorkspace::prepare(std::size_t nodeCount, std::size_t subgo
     heap_[s].clear();
     seeds_[s].clear();
     contacts_[s].clear();
+    frontier_[s].clear();
   }
   expanded_ = 0;
 }
@@ -92,7 +93,7 @@ void SubgoalHierarchy::appendEdge(std::uint32_t edge, bool highToLow, SubgoalHie
 
 PathStatus SubgoalHierarchy::findPath(Cell start, Cell goal, SubgoalHierarchyWorkspace& ws, GridPath& out,
                                       int snapRadius) const {
-  if (!searchesHierarchy_) {
+  if (search_ == HierarchySearch::TwoLevel) {
     const PathStatus status = twoLevel_.findPath(start, goal, ws.twoLevel_, out, snapRadius);
     ws.expanded_ = ws.twoLevel_.expandedCount();
     return status;
@@ -100,7 +101,65 @@ PathStatus SubgoalHierarchy::findPath(Cell start, Cell goal, SubgoalHierarchyWor
   if (!beginPathQuery(twoLevel_.grid_, start, goal, snapRadius, out)) return out.status;
   ws.expanded_ = 0;
   if (twoLevel_.clearance_.directHReachable(out.start, out.goal)) return setDirectPath(out);
+  if (search_ == HierarchySearch::DistanceTable) return findPathInTable(out.start, out.goal, ws, out);
   return findPathInHierarchy(out.start, out.goal, ws, out);
+}
+
+SubgoalHierarchyWorkspace::LocalRoute SubgoalHierarchy::bestLocalRoute(SubgoalHierarchyWorkspace& ws, Cell start,
+                                                                      Cell goal, double bound) const {
+  const auto& tl = twoLevel_;
+  const std::uint32_t stamp = ws.stamp_;
+  auto& marks = ws.goalContacts_;
+  // Contacts whose cost plus the octile distance on to the other end exceeds the bound
+  // cannot be on a shorter route.
+  for (const auto& b : ws.contacts_[1])
+    if (!tl.global_[b.subgoal] && b.cost + octileDistance(tl.cells_[b.subgoal], start) <= bound)
+      marks[b.subgoal] = {stamp, b.cost};
+  SubgoalHierarchyWorkspace::LocalRoute best{kInfinity, kNone, kNone};
+  const auto tryRoute = [&](std::uint32_t a, double toA, std::uint32_t b, double between) {
+    const auto& mark = marks[b];
+    if (mark.stamp != stamp || toA + between + mark.cost >= best.cost) return;
+    best = {toA + between + mark.cost, a, b};
+  };
+  for (const auto& a : ws.contacts_[0]) {
+    if (tl.global_[a.subgoal]) continue;
+    const Cell here = tl.cells_[a.subgoal];
+    if (a.cost + octileDistance(here, goal) > bound) continue;
+    tryRoute(a.subgoal, a.cost, a.subgoal, 0.0);
+    for (std::uint32_t e = tl.globalEnds_[a.subgoal], end = tl.offsets_[a.subgoal + 1]; e < end; ++e) {
+      const auto& edge = tl.edges_[e];
+      tryRoute(a.subgoal, a.cost, edge.target, octileDistance(here, Cell{edge.x, edge.y}));
+    }
+  }
+  return best;
+}
+
+void SubgoalHierarchy::appendSeedToStart(Cell start, std::uint32_t node, std::uint32_t via, std::uint32_t viaEdge,
+                                         SubgoalHierarchyWorkspace& ws, std::vector<Cell>& out) const {
+  const auto& tl = twoLevel_;
+  if (via != kNone) {
+    if (!(tl.cells_[via] == start)) out.push_back(tl.cells_[via]);
+    tl.appendMidpoints(viaEdge, false, ws.twoLevel_.expandStack_, out);
+  }
+  if (!(tl.cells_[subgoalOfNode_[node]] == start)) out.push_back(tl.cells_[subgoalOfNode_[node]]);
+}
+
+void SubgoalHierarchy::appendSeedToGoal(std::uint32_t via, std::uint32_t viaEdge, SubgoalHierarchyWorkspace& ws,
+                                        std::vector<Cell>& out) const {
+  if (via == kNone) return;
+  twoLevel_.appendMidpoints(viaEdge, true, ws.twoLevel_.expandStack_, out);  // viaEdge runs via -> node
+  out.push_back(twoLevel_.cells_[via]);
+}
+
+// A local-only route after the start: a (unless it is the start), the edge a-b expanded, b.
+void SubgoalHierarchy::appendLocalRoute(const SubgoalHierarchyWorkspace::LocalRoute& route, Cell start,
+                                        SubgoalHierarchyWorkspace& ws, std::vector<Cell>& out) const {
+  const auto& cells = twoLevel_.cells_;
+  if (!(cells[route.a] == start)) out.push_back(cells[route.a]);
+  if (route.b != route.a) {
+    appendTwoLevelEdge(route.a, route.b, ws, out);
+    out.push_back(cells[route.b]);
+  }
 }
 
 PathStatus SubgoalHierarchy::findPathInHierarchy(Cell start, Cell goal, SubgoalHierarchyWorkspace& ws,
@@ -115,10 +174,11 @@ PathStatus SubgoalHierarchy::findPathInHierarchy(Cell start, Cell goal, SubgoalH
   connect(start, startCode, 0, ws);
   connect(goal, goalCode, 1, ws);
 
-  // Best meeting so far: a node reached from both sides, or a local-only route.
-  double best = kInfinity;
+  // Best meeting so far: a node reached from both sides, or (meeting none) the best
+  // local-only route.
+  const SubgoalHierarchyWorkspace::LocalRoute localRoute = bestLocalRoute(ws, start, goal, kInfinity);
+  double best = localRoute.cost;
   std::uint32_t meeting = kNone;
-  std::uint32_t localA = kNone, localB = kNone;  // local-only route start side a, goal side b
   constexpr std::uint32_t kSeedFlag = SubgoalHierarchyWorkspace::kSeedFlag;
   const std::uint32_t localBase = static_cast<std::uint32_t>(subgoalOfNode_.size());  // heap ids of locals
   // parentCode: the upward edge that reached node, or kNone for a seed (recorded with its
@@ -152,28 +212,6 @@ PathStatus SubgoalHierarchy::findPathInHierarchy(Cell start, Cell goal, SubgoalH
         std::push_heap(ws.heap_[side].begin(), ws.heap_[side].end(), MinHeapOrder{});
       }
     }
-  // Local-only routes: a == b, or a-b an edge of the two-level graph between locals.
-  auto& marks = ws.goalContacts_;
-  for (const auto& b : ws.contacts_[1])
-    if (!tl.global_[b.subgoal]) marks[b.subgoal] = {stamp, b.cost};
-  const auto tryLocalRoute = [&](std::uint32_t a, double toA, std::uint32_t b, double between) {
-    const auto& mark = marks[b];
-    if (mark.stamp != stamp || toA + between + mark.cost >= best) return;
-    best = toA + between + mark.cost;
-    meeting = kNone;
-    localA = a;
-    localB = b;
-  };
-  for (const auto& a : ws.contacts_[0]) {
-    if (tl.global_[a.subgoal]) continue;
-    tryLocalRoute(a.subgoal, a.cost, a.subgoal, 0.0);
-    const Cell here = tl.cells_[a.subgoal];
-    for (std::uint32_t e = tl.globalEnds_[a.subgoal], end = tl.offsets_[a.subgoal + 1]; e < end; ++e) {
-      const auto& edge = tl.edges_[e];
-      tryLocalRoute(a.subgoal, a.cost, edge.target, octileDistance(here, Cell{edge.x, edge.y}));
-    }
-  }
-
   // Upward bidirectional Dijkstra; a side stops when its smallest key reaches best.
   for (;;) {
     auto& h0 = ws.heap_[0];
@@ -219,11 +257,7 @@ PathStatus SubgoalHierarchy::findPathInHierarchy(Cell start, Cell goal, SubgoalH
   auto& wp = out.waypoints;
   wp.push_back(start);
   if (meeting == kNone) {
-    if (!(tl.cells_[localA] == start)) wp.push_back(tl.cells_[localA]);
-    if (localB != localA) {
-      appendTwoLevelEdge(localA, localB, ws, wp);
-      wp.push_back(tl.cells_[localB]);
-    }
+    appendLocalRoute(localRoute, start, ws, wp);
   } else {
     const auto seedOf = [&](int side, std::uint32_t node) -> const SubgoalHierarchyWorkspace::Seed& {
       return ws.seeds_[side][nodes[node].side[side].parentEdge & ~kSeedFlag];
@@ -237,11 +271,7 @@ PathStatus SubgoalHierarchy::findPathInHierarchy(Cell start, Cell goal, SubgoalH
       node = lowEnd_[chain.back()];
     }
     const auto& startSeed = seedOf(0, node);
-    if (startSeed.via != kNone) {
-      if (!(tl.cells_[startSeed.via] == start)) wp.push_back(tl.cells_[startSeed.via]);
-      tl.appendMidpoints(startSeed.viaEdge, false, ws.twoLevel_.expandStack_, wp);
-    }
-    if (!(tl.cells_[subgoalOfNode_[node]] == start)) wp.push_back(tl.cells_[subgoalOfNode_[node]]);
+    appendSeedToStart(start, node, startSeed.via, startSeed.viaEdge, ws, wp);
     for (std::size_t i = chain.size(); i-- > 0;) {
       appendEdge(chain[i], false, ws, wp);
       wp.push_back(tl.cells_[subgoalOfNode_[up_[chain[i]].target]]);
@@ -255,10 +285,7 @@ PathStatus SubgoalHierarchy::findPathInHierarchy(Cell start, Cell goal, SubgoalH
       wp.push_back(tl.cells_[subgoalOfNode_[node]]);
     }
     const auto& goalSeed = seedOf(1, node);
-    if (goalSeed.via != kNone) {
-      tl.appendMidpoints(goalSeed.viaEdge, true, ws.twoLevel_.expandStack_, wp);  // viaEdge runs via -> node
-      wp.push_back(tl.cells_[goalSeed.via]);
-    }
+    appendSeedToGoal(goalSeed.via, goalSeed.viaEdge, ws, wp);
   }
   if (!(wp.back() == goal)) wp.push_back(goal);
   out.length = waypointLength(wp);
