@@ -39,7 +39,7 @@ namespace sgrl {
 class TwoLevelSubgoalGraph;
 
 /// Per-thread scratch memory of TwoLevelSubgoalGraph queries: node arrays reset by a
-/// generation stamp, a binary heap and the goal's connection (cached while the same
+/// generation stamp, a 4-ary heap and the goal's connection (cached while the same
 /// goal is queried again on the same graph). After the first query on a graph, queries
 /// allocate nothing except when the caller's result vector must grow.
 class TwoLevelQueryWorkspace {
@@ -76,14 +76,12 @@ class TwoLevelQueryWorkspace {
     std::uint32_t viaEdge;
     double cost;
   };
-  struct HeapEntry {
-    double f;
-    double g;
-    std::uint32_t node;
-  };
+  /// Open-list key (detail::QuadKeyHeap): f's bits, h as float bits (ties toward
+  /// larger g), node id; one unsigned 128-bit integer so that one compare orders two.
+  __extension__ typedef unsigned __int128 HeapKey;
   std::vector<NodeState> states_;
   std::vector<NodeParent> parents_;
-  std::vector<HeapEntry> heap_;  // storage of the search heap (its size lives in the search)
+  std::vector<HeapKey> heap_;  // storage of the search heap (its size lives in the search)
   std::vector<GoalLink> goalLinks_;
   std::vector<std::uint32_t> reversedPath_;
   struct ExpandFrame {

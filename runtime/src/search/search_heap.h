@@ -10,7 +10,9 @@
 // search and starts empty; its storage is a vector kept by the caller (in a query
 // workspace), so that searches after the first allocate nothing.
 
+#include <bit>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace sgrl::detail {
@@ -78,6 +80,105 @@ class SearchHeap {
   }
 
   std::vector<Entry>& storage_;  // capacity only; entries [0, size_) form the heap
+  std::size_t size_ = 0;
+};
+
+}  // namespace sgrl::detail
+
+namespace sgrl::detail {
+
+/// Open list of the two-level subgoal graph query: a 4-ary min-heap of 128-bit integer
+/// keys (f's bits, then a tie-break, then the node id; see makeKey). One integer compare
+/// orders two entries, and four children per level halve the depth of a pop, whose
+/// sift-down is a chain of dependent loads and compares (the query's main cost). A pop
+/// moves the hole to a leaf along the least children and lets the last entry rise from
+/// there. The four slots after the last entry always hold kSentinel (greater than every
+/// key), so a level's four children are compared without bounds checks.
+class QuadKeyHeap {
+ public:
+  __extension__ typedef unsigned __int128 Key;
+  static constexpr Key kSentinel = ~Key{0};
+
+  /// Orders by f (>= 0, finite), then by tie (>= 0, finite; smaller first), then by node.
+  static Key makeKey(double f, float tie, std::uint32_t node) {
+    const std::uint64_t low = (std::uint64_t{std::bit_cast<std::uint32_t>(tie)} << 32) | node;
+    return (Key{std::bit_cast<std::uint64_t>(f)} << 64) | low;
+  }
+  static std::uint32_t nodeOf(Key key) { return static_cast<std::uint32_t>(key); }
+
+  explicit QuadKeyHeap(std::vector<Key>& storage) : storage_(storage) {
+    if (storage_.size() < kSlack + 1) storage_.resize(64, kSentinel);
+    for (std::size_t i = 0; i < kSlack; ++i) storage_[i] = kSentinel;
+  }
+
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+  /// Least key (precondition: !empty()).
+  Key top() const { return storage_[0]; }
+
+  void push(Key key) {
+    if (size_ + kSlack + 1 > storage_.size()) [[unlikely]]
+      storage_.resize(storage_.size() * 2, kSentinel);
+    Key* const heap = storage_.data();
+    std::size_t hole = size_++;
+    heap[size_ + kSlack - 1] = kSentinel;
+    while (hole > 0) {
+      const std::size_t parent = (hole - 1) / 4;
+      if (heap[parent] <= key) break;
+      heap[hole] = heap[parent];
+      hole = parent;
+    }
+    heap[hole] = key;
+  }
+
+  /// Removes and returns the least key (precondition: !empty()).
+  [[gnu::always_inline]] Key pop() {
+    Key* const heap = storage_.data();
+    const Key least = heap[0];
+    const std::size_t length = --size_;
+    const Key last = heap[length];
+    heap[length] = kSentinel;
+    if (length != 0) refillRoot(last);
+    return least;
+  }
+  /// pop() then push(key) in one pass (precondition: !empty()).
+  [[gnu::always_inline]] Key replaceTop(Key key) {
+    const Key least = storage_[0];
+    refillRoot(key);
+    return least;
+  }
+
+ private:
+  /// Fills the root's hole with key (key rises from the leaf the hole sinks to).
+  [[gnu::always_inline]] void refillRoot(Key key) {
+    Key* const heap = storage_.data();
+    const std::size_t length = size_;
+    std::size_t hole = 0;
+    for (std::size_t child = 1; child < length; child = 4 * hole + 1) {
+      const Key* const c = heap + child;
+      const Key a = c[0], b = c[1], d = c[2], e = c[3];
+      // Selections by masks: a compiler may turn ?: on 128-bit values into branches,
+      // and these outcomes are coin flips.
+      const std::size_t bLess = b < a, eLess = e < d;
+      const Key ab = select(bLess, b, a), de = select(eLess, e, d);
+      const std::size_t right = de < ab;
+      const std::size_t pick = bLess ^ ((bLess ^ (2 + eLess)) & (0 - right));
+      heap[hole] = select(right, de, ab);
+      hole = child + pick;
+    }
+    while (hole > 0) {
+      const std::size_t parent = (hole - 1) / 4;
+      if (!(key < heap[parent])) break;
+      heap[hole] = heap[parent];
+      hole = parent;
+    }
+    heap[hole] = key;
+  }
+
+  /// yes (0 or 1) ? x : y, without a branch.
+  static Key select(std::size_t yes, Key x, Key y) { return y ^ ((x ^ y) & (Key{0} - yes)); }
+  static constexpr std::size_t kSlack = 4;  // sentinel slots kept after the last entry
+  std::vector<Key>& storage_;  // capacity only; keys [0, size_) form the heap
   std::size_t size_ = 0;
 };
 

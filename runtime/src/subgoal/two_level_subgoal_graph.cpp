@@ -165,16 +165,49 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
   TwoLevelQueryWorkspace::NodeState* const states = ws.states_.data();
   TwoLevelQueryWorkspace::NodeParent* const parents = ws.parents_.data();
   const TwoLevelQueryWorkspace::GoalLink* const links = ws.goalLinks_.data();
-  detail::SearchHeap<TwoLevelQueryWorkspace::HeapEntry> heap(ws.heap_);
+  detail::QuadKeyHeap heap(ws.heap_);
   const std::uint32_t stamp = ws.stamp_;
+  {
+    auto& goalState = states[goalId];
+    goalState.g = kUnreached;
+    goalState.stamp = stamp;
+    goalState.info = 0;
+  }
+  // Cost of the best start-goal path found so far. The goal is offered as soon as a node
+  // with a goal link is reached (not when it is expanded), so the bound is known early;
+  // a node whose f is not below it can lead to no shorter path and is not queued (its g
+  // is still recorded: that prunes its later, longer offers before any heap work).
+  double bound = kUnreached;
+  // The least key queued by the current expansion is held back here instead of being
+  // pushed: when it is below the heap's top it is the next node to expand, and a push
+  // and a pop are saved (the expansion order is exactly that of the plain heap).
+  using Key = detail::QuadKeyHeap::Key;
+  constexpr Key kNoKey = detail::QuadKeyHeap::kSentinel;
+  Key heldBack = kNoKey;
+  const auto queue = [&](Key key) __attribute__((always_inline)) {
+    if (key < heldBack) std::swap(key, heldBack);
+    if (key != kNoKey) heap.push(key);
+  };
 
   // Records g as the node's new best and queues it (the caller checked it improves).
   const auto improve = [&](TwoLevelQueryWorkspace::NodeState& state, std::uint32_t id, Cell cell, double g,
                            std::uint32_t parent, std::uint32_t edge) __attribute__((always_inline)) {
     state.g = g;
     parents[id] = {parent, edge};
+    if (hasGoalLink(state.info)) [[unlikely]] {
+      const double viaNode = g + links[goalSlotOf(state.info)].cost;
+      if (viaNode < bound) {
+        bound = viaNode;
+        states[goalId].g = viaNode;
+        parents[goalId] = {id, kNone};
+        heap.push(detail::QuadKeyHeap::makeKey(viaNode, 0.0f, goalId));
+      }
+    }
+    const double h = octileDistance(cell, goal);
+    const double f = g + h;
+    if (!(f < bound)) return;
     __builtin_prefetch(edges_.data() + state.firstEdge);  // what its expansion reads first
-    heap.push({g + octileDistance(cell, goal), g, id});
+    queue(detail::QuadKeyHeap::makeKey(f, static_cast<float>(h), id));
   };
   const auto relax = [&](std::uint32_t id, Cell cell, double g, std::uint32_t parent, std::uint32_t edge)
                          __attribute__((always_inline)) {
@@ -193,35 +226,53 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
       state.stamp = stamp;
       state.info = 0;
     }
-    state.g = 0.0;
-    parents[startId] = {kNoNode, kNone};
     if (startId == n) {
       // Connect the start: its direct-h-reachable subgoals of both levels.
+      state.g = 0.0;
+      parents[startId] = {kNoNode, kNone};
       state.info |= kExpanded;
       clearance_.forEachDirectHReachable(start, [&](std::uint32_t id, Cell cell) __attribute__((always_inline)) {
         relax(id, cell, octileDistance(start, cell), startId, kNone);
       });
     } else {
-      heap.push({octileDistance(start, goal), 0.0, startId});
+      improve(state, startId, start, 0.0, kNoNode, kNone);
     }
   }
 
   bool reached = false;
-  while (!heap.empty()) {
-    const auto entry = heap.pop();
-    const std::uint32_t id = entry.node;
+  std::size_t expanded = 0;  // (a local: ws.expanded_ could alias the records written)
+  while (true) {
+    Key key;
+    if (heldBack != kNoKey) {
+      key = heap.empty() || heldBack < heap.top() ? heldBack : heap.replaceTop(heldBack);
+      heldBack = kNoKey;
+    } else if (!heap.empty()) {
+      key = heap.pop();
+    } else {
+      break;
+    }
+    const std::uint32_t id = detail::QuadKeyHeap::nodeOf(key);
     auto& node = states[id];
-    if ((node.info & kExpanded) || entry.g > node.g) continue;  // stale entry
+    // An entry of an unexpanded node has the f of its best g (a stale one would leave
+    // after the fresh one), so the node is expanded with its current g.
+    if (node.info & kExpanded) continue;  // stale entry
     node.info |= kExpanded;
-    ++ws.expanded_;
+    ++expanded;
     if (id == goalId) {
       reached = true;
       break;
     }
+    const double nodeG = node.g;
     const std::uint32_t first = node.firstEdge, globalEnd = node.globalEnd, localEnd = node.localEnd;
-    // The neighbours' records are the cache misses of the search: ask for all at once.
+    // The neighbours' records are the cache misses of the search: ask for all at once,
+    // and for those of the node likely expanded next, whose edges were asked for when
+    // it was queued.
     for (std::uint32_t e = first; e < globalEnd; ++e) __builtin_prefetch(&states[edges_[e].target], 1);
-    if (hasGoalLink(node.info)) relax(goalId, goal, entry.g + links[goalSlotOf(node.info)].cost, id, kNone);
+    if (!heap.empty()) {
+      const auto& next = states[detail::QuadKeyHeap::nodeOf(heap.top())];
+      for (std::uint32_t e = next.firstEdge, end = next.globalEnd; e < end; ++e)
+        __builtin_prefetch(&states[edges_[e].target], 1);
+    }
     const Cell here{node.x, node.y};
     // A local node is the start or one of its subgoals (or a goal subgoal entered from
     // one): it reaches the goal's own local subgoals over local-local edges (a global
@@ -231,7 +282,7 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
       const auto& target = states[edge.target];
       if (target.stamp != stamp || !hasGoalLink(target.info) || links[goalSlotOf(target.info)].via != kNone) continue;
       const Cell there{edge.x, edge.y};
-      relax(edge.target, there, entry.g + octileDistance(here, there), id, e);
+      relax(edge.target, there, nodeG + octileDistance(here, there), id, e);
     }
     // Global neighbours: other local subgoals are entered from the start side alone.
     // (Expanded neighbours are skipped before any cost is computed: the common case.)
@@ -243,15 +294,16 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
       if (target.stamp != stamp) {
         target.stamp = stamp;
         target.info = 0;
-        g = entry.g + octileDistance(here, there);
+        g = nodeG + octileDistance(here, there);
       } else {
         if (target.info & kExpanded) continue;
-        g = entry.g + octileDistance(here, there);
+        g = nodeG + octileDistance(here, there);
         if (g >= target.g) continue;
       }
       improve(target, edge.target, there, g, id, e);
     }
   }
+  ws.expanded_ = expanded;
   if (!reached) return out.status = PathStatus::Unreachable;
 
   // Abstract path back to the start, then forward with every added edge expanded.
