@@ -1,4 +1,4 @@
-// `sgrl scen <file.map> <file.map.scen> [--json] [--astar] [--every N] [--graph simple|two-level|hierarchy]`:
+// `sgrl scen <file.map> <file.map.scen> [--json] [--astar] [--every N] [--passes N] [--graph simple|two-level|hierarchy]`:
 // runs a MovingAI scenario on the raw map (no alert areas, as the benchmarks define
 // it), checks every length against the file's optimal length and reports H-times.
 #include <nlohmann/json.hpp>
@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <limits>
 #include <numeric>
 #include <string>
 #include <type_traits>
@@ -31,6 +32,7 @@ struct ScenOptions {
   bool json = false;
   bool astar = false;
   int every = 1;
+  int passes = 1;
   std::string graph = "simple";
 };
 
@@ -59,6 +61,8 @@ int runScenario(const ScenOptions& options, const Grid& grid, const tools::ScenF
 
 int run(const ScenOptions& options) {
   if (options.every < 1) return badInput("--every " + std::to_string(options.every) + " is not valid; expected >= 1");
+  if (options.passes < 1 || options.passes > 100)
+    return badInput("--passes " + std::to_string(options.passes) + " is not valid; expected 1 to 100");
   if (options.graph != "simple" && options.graph != "two-level" && options.graph != "hierarchy")
     return badInput("--graph '" + options.graph + "' is not valid; expected simple, two-level or hierarchy");
   std::error_code ec;
@@ -90,12 +94,15 @@ int runScenario(const ScenOptions& options, const Grid& grid, const tools::ScenF
     return std::pair{tools::scenToGridCell(q.start, grid.height()), tools::scenToGridCell(q.goal, grid.height())};
   };
 
-  // Each method is timed in a pass of its own, so that neither evicts the other's data
+  // Each method is timed in passes of its own, so that neither evicts the other's data
   // from the caches between queries (an engine runs many queries on one graph in a row).
+  // With --passes N every query keeps its fastest of N passes (each pass runs all the
+  // queries in order, so caches are no warmer than in one pass; only noise is dropped).
   Workspace workspace;
   std::vector<GridPath> paths(rows.size());
   std::vector<std::vector<Cell>> refinedPaths(rows.size());
-  std::vector<double> ssgTimes, refinedTimes, expansions;
+  const double kNotTimed = std::numeric_limits<double>::infinity();
+  std::vector<double> ssgTimes(rows.size(), kNotTimed), refinedTimes(rows.size(), kNotTimed), expansions(rows.size());
   if (!rows.empty()) {  // warm the workspace once
     const auto [s, g] = cellsOf(rows.front());
     GridPath warm;
@@ -104,37 +111,42 @@ int runScenario(const ScenOptions& options, const Grid& grid, const tools::ScenF
   // One result buffer reused by every timed query (as an engine would), copied out after.
   GridPath path;
   std::vector<Cell> refined;
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const auto [s, g] = cellsOf(rows[k]);
-    refined.clear();
-    const auto t0 = std::chrono::steady_clock::now();
-    graph->findPath(s, g, workspace, path, 0);
-    const auto t1 = std::chrono::steady_clock::now();
-    if (path.found()) {
-      refined.push_back(path.waypoints.front());
-      for (std::size_t i = 1; i < path.waypoints.size(); ++i)
-        appendDiagonalFirstSegment(path.waypoints[i - 1], path.waypoints[i], refined);
+  for (int pass = 0; pass < options.passes; ++pass) {
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const auto [s, g] = cellsOf(rows[k]);
+      refined.clear();
+      const auto t0 = std::chrono::steady_clock::now();
+      graph->findPath(s, g, workspace, path, 0);
+      const auto t1 = std::chrono::steady_clock::now();
+      if (path.found()) {
+        refined.push_back(path.waypoints.front());
+        for (std::size_t i = 1; i < path.waypoints.size(); ++i)
+          appendDiagonalFirstSegment(path.waypoints[i - 1], path.waypoints[i], refined);
+      }
+      const auto t2 = std::chrono::steady_clock::now();
+      ssgTimes[k] = std::min(ssgTimes[k], microsBetween(t0, t1));
+      refinedTimes[k] = std::min(refinedTimes[k], microsBetween(t0, t2));
+      expansions[k] = static_cast<double>(workspace.expandedCount());
+      paths[k] = path;
+      refinedPaths[k] = refined;
     }
-    const auto t2 = std::chrono::steady_clock::now();
-    ssgTimes.push_back(microsBetween(t0, t1));
-    refinedTimes.push_back(microsBetween(t0, t2));
-    expansions.push_back(static_cast<double>(workspace.expandedCount()));
-    paths[k] = path;
-    refinedPaths[k] = refined;
   }
   std::vector<GridPath> astarPaths;
   std::vector<double> astarTimes;
   if (options.astar) {
     GridAStarWorkspace astarWorkspace;
     astarPaths.resize(rows.size());
+    astarTimes.assign(rows.size(), kNotTimed);
     GridPath astarPath;
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      const auto [s, g] = cellsOf(rows[k]);
-      const auto a0 = std::chrono::steady_clock::now();
-      gridAStar(grid, s, g, astarWorkspace, astarPath, 0);
-      astarTimes.push_back(microsBetween(a0, std::chrono::steady_clock::now()));
-      astarPaths[k].status = astarPath.status;  // only status and length are compared
-      astarPaths[k].length = astarPath.length;
+    for (int pass = 0; pass < options.passes; ++pass) {
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        const auto [s, g] = cellsOf(rows[k]);
+        const auto a0 = std::chrono::steady_clock::now();
+        gridAStar(grid, s, g, astarWorkspace, astarPath, 0);
+        astarTimes[k] = std::min(astarTimes[k], microsBetween(a0, std::chrono::steady_clock::now()));
+        astarPaths[k].status = astarPath.status;  // only status and length are compared
+        astarPaths[k].length = astarPath.length;
+      }
     }
   }
 
@@ -180,6 +192,7 @@ int runScenario(const ScenOptions& options, const Grid& grid, const tools::ScenF
   report["scen"] = options.scenPath;
   report["graph"] = options.graph;
   report["every"] = options.every;
+  report["passes"] = options.passes;
   report["queries"] = queries;
   report["unreachable_rows"] = unreachableRows;
   report["mismatches"] = mismatches;
@@ -233,6 +246,9 @@ const CommandRegistration registration{
       sub.add_flag("--json", options->json, "Print the report as JSON");
       sub.add_flag("--astar", options->astar, "Also run and time grid A* (the baseline) on every query");
       sub.add_option("--every", options->every, "Run every Nth query only (N >= 1)")->capture_default_str();
+      sub.add_option("--passes", options->passes,
+                     "Time every query in N passes (1-100) and keep its fastest (less noise on a shared machine)")
+          ->capture_default_str();
       sub.add_option("--graph", options->graph, "Graph to query: simple, two-level or hierarchy (contraction hierarchy over the two-level graph)")->capture_default_str();
       sub.footer(
           "Exit status: 0 when every length matches the file (within its printing precision) and every "

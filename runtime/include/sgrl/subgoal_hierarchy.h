@@ -202,6 +202,10 @@ class SubgoalHierarchy {
   };
   class Builder;
   static constexpr std::uint16_t kNoSlot = 0xFFFFu;
+  // Lower bounds are sums of a few rounded octile terms; a candidate is skipped only when
+  // its bound exceeds the best route by more than this (cells), so rounding never skips
+  // a shorter route (distinct lengths below 1e5 cells differ by more than 1e-6).
+  static constexpr double kBoundSlack = 1e-7;
   PathStatus findPathInHierarchy(Cell start, Cell goal, SubgoalHierarchyWorkspace& ws, GridPath& out) const;
   PathStatus findPathInTable(Cell start, Cell goal, SubgoalHierarchyWorkspace& ws, GridPath& out) const;
   void buildDistanceTable();

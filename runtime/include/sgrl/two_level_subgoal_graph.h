@@ -85,7 +85,7 @@ class TwoLevelQueryWorkspace {
   std::vector<GoalLink> goalLinks_;
   std::vector<std::uint32_t> reversedPath_;
   struct ExpandFrame {
-    std::uint32_t value;  // edge index, or subgoal id to emit
+    std::uint32_t value;  // edge index, or cell to emit (x | y << 16)
     std::uint8_t kind;    // 0 = edge forward, 1 = edge reversed, 2 = emit subgoal
   };
   std::vector<ExpandFrame> expandStack_;

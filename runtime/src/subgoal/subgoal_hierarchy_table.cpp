@@ -12,10 +12,6 @@ namespace sgrl {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-// Lower bounds are sums of a few rounded octile terms; a pair is skipped only when its
-// bound exceeds the best route by more than this (cells), so rounding can never skip a
-// shorter route (distinct lengths below 1e5 cells differ by more than 1e-6).
-constexpr double kBoundSlack = 1e-7;
 
 }  // namespace
 

@@ -55,13 +55,15 @@ void TwoLevelSubgoalGraph::appendMidpoints(std::uint32_t edge, bool reversed,
   while (!stack.empty()) {
     const auto frame = stack.back();
     stack.pop_back();
-    if (frame.kind == 2) {
-      out.push_back(cells_[frame.value]);
+    if (frame.kind == 2) {  // value: the midpoint's cell, x | y << 16
+      out.push_back(Cell{static_cast<int>(frame.value & 0xFFFFu), static_cast<int>(frame.value >> 16)});
       continue;
     }
     const Split split = splits_[frame.value];
     if (split.first == kNone) continue;
-    const std::uint32_t midpoint = edges_[split.first].target;
+    // The first half's edge ends at the midpoint and holds its cell (no look-up in cells_).
+    const Edge& toMidpoint = edges_[split.first];
+    const std::uint32_t midpoint = static_cast<std::uint32_t>(toMidpoint.x) | static_cast<std::uint32_t>(toMidpoint.y) << 16;
     // In-order: first half, midpoint, second half (mirrored when reversed); pushed backwards.
     if (frame.kind == 0) {
       stack.push_back({split.second, 0});
