@@ -234,7 +234,8 @@ Result<PolicyFile> policyFromJson(const json& document, const std::string& sourc
   if (!document.is_object()) return reader.failFile("must hold a JSON object");
   for (const auto& [key, value] : document.items()) {
     static const char* const known[] = {"format", "version", "mdp", "basis", "actions", "weights", "training"};
-    if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) == std::end(known)) {
+    const std::string& field = key;  // a structured binding: clang 14 cannot capture it
+    if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return field == k; }) == std::end(known)) {
       return reader.fail(key, "is not part of the sgrl-policy format (fields: format, version, mdp, basis, actions, "
                               "weights, training)");
     }
@@ -340,18 +341,22 @@ Status writePolicyJson(const std::string& path, const Policy& policy, const Trai
   return {};
 }
 
+Result<PolicyFile> parsePolicyJson(std::string_view text, const std::string& source) {
+  json document;
+  try {
+    document = json::parse(text);
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e999
+    return Error{"policy file '" + source + "': not valid JSON (" + e.what() + ")"};
+  }
+  return policyFromJson(document, source);
+}
+
 Result<PolicyFile> readPolicyJson(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{"policy file '" + path + "': cannot open it: " + std::strerror(errno)};
   std::ostringstream text;
   text << in.rdbuf();
-  json document;
-  try {
-    document = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    return Error{"policy file '" + path + "': not valid JSON (" + e.what() + ")"};
-  }
-  return policyFromJson(document, path);
+  return parsePolicyJson(text.str(), path);
 }
 
 }  // namespace sgrl::tools

@@ -32,6 +32,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "sgrl/policy.h"
 #include "sgrl/result.h"
@@ -68,6 +69,9 @@ Result<PolicyFile> policyFromJson(const nlohmann::json& document, const std::str
 
 /// Writes path atomically (temp file + rename). Errors name the file.
 Status writePolicyJson(const std::string& path, const Policy& policy, const TrainingInfo* training = nullptr);
+/// Parses and validates the text of a policy file; source names it in error messages.
+/// readPolicyJson's in-memory half (and the fuzz harness's entry point).
+Result<PolicyFile> parsePolicyJson(std::string_view text, const std::string& source);
 /// Reads and validates a policy file.
 Result<PolicyFile> readPolicyJson(const std::string& path);
 

@@ -1,11 +1,11 @@
-# Fuzz harnesses for the map loaders (see docs/fuzzing.md). Each fuzz_<loader>.cpp
+# Fuzz harnesses for the loaders of untrusted files: maps and policies (see docs/fuzzing.md). Each fuzz_<loader>.cpp
 # defines LLVMFuzzerTestOneInput and asserts the loader's contract.
 #  - Always: replay_<loader> = harness + replay_main.cpp, and the ctest test
 #    fuzz.replay.<loader> replays corpus/<loader>/ (under ASan/UBSan in sanitizer builds).
 #  - clang with SGRL_FUZZ=ON: fuzz_<loader>, a libFuzzer binary (-fsanitize=fuzzer,
 #    address,undefined) over an instrumented copy of the importers, plus a ctest test
 #    fuzz.corpus.<loader> that runs the corpus through it once.
-if(NOT TARGET sgrl_tools_import)
+if(NOT TARGET sgrl_tools_import OR NOT TARGET sgrl_tools_train)
   return()
 endif()
 
@@ -19,7 +19,7 @@ foreach(harness IN LISTS harnesses)
   string(REGEX REPLACE "^fuzz_" "" loader "${name}")
   add_executable(replay_${loader} "${harness}" replay_main.cpp)
   target_include_directories(replay_${loader} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(replay_${loader} PRIVATE sgrl_tools_import sgrl::runtime sgrl_warnings)
+  target_link_libraries(replay_${loader} PRIVATE sgrl_tools_import sgrl_tools_train sgrl::runtime sgrl_warnings)
   add_test(NAME fuzz.replay.${loader} COMMAND replay_${loader} "${corpus_root}/${loader}")
   set_tests_properties(fuzz.replay.${loader} PROPERTIES TIMEOUT 120 LABELS fuzz)
 endforeach()
@@ -33,9 +33,10 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   return()
 endif()
 
-# The importers again, with coverage instrumentation and sanitizers, so libFuzzer sees
-# their branches. Same sources and link libraries as sgrl_tools_import (its imported
-# targets are scoped to editor_tools/, so they are found again here).
+# The importers and the policy reader again, with coverage instrumentation and
+# sanitizers, so libFuzzer sees their branches. Same sources and link libraries as
+# sgrl_tools_import plus train/policy_json.cpp (its imported targets are scoped to
+# editor_tools/, so they are found again here).
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(zstd REQUIRED)
@@ -44,7 +45,7 @@ set(fuzz_compile_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize
     -fno-omit-frame-pointer -g)
 get_target_property(import_sources sgrl_tools_import SOURCES)
 get_target_property(import_libraries sgrl_tools_import LINK_LIBRARIES)
-add_library(sgrl_tools_import_fuzz STATIC ${import_sources})
+add_library(sgrl_tools_import_fuzz STATIC ${import_sources} "${PROJECT_SOURCE_DIR}/editor_tools/train/policy_json.cpp")
 target_include_directories(sgrl_tools_import_fuzz PUBLIC "${PROJECT_SOURCE_DIR}/editor_tools")
 target_link_libraries(sgrl_tools_import_fuzz PUBLIC ${import_libraries})
 target_compile_options(sgrl_tools_import_fuzz PRIVATE ${fuzz_compile_flags})

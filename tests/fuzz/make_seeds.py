@@ -261,6 +261,42 @@ def tiled_data():
     seed("base64-spaces.bin", 1, 0, 1, " %s\n  %s\t%s " % (text[:4], text[4:8], text[8:]))
 
 
+# --- Policy files (sgrl-policy JSON) -------------------------------------------------
+def policy_json():
+    policies = os.path.join(os.path.dirname(ROOT), "..", "..", "samples", "policies")
+    with open(os.path.join(policies, "sa.json"), encoding="utf-8") as f:
+        sa_text = f.read()
+    write("policy_json", "sa.json", sa_text)
+    with open(os.path.join(policies, "oa.json"), encoding="utf-8") as f:
+        oa = json.load(f)
+    # The bundled OA policy is too large for a seed: 3 significant digits, no training block.
+    oa.pop("training", None)
+    oa["weights"] = [[float("%.3g" % w) for w in block] for block in oa["weights"]]
+    write("policy_json", "oa-compact.json", json.dumps(oa, separators=(",", ":")))
+    sa = json.loads(sa_text)
+
+    def variant(name, change):
+        doc = json.loads(sa_text)
+        change(doc)
+        write("policy_json", name, json.dumps(doc, separators=(",", ":")))
+
+    variant("no-training.json", lambda d: d.pop("training"))
+    variant("version-2.json", lambda d: d.update(version=2))
+    variant("unknown-field.json", lambda d: d.update(wieghts=[]))
+    variant("short-block.json", lambda d: d["weights"][1].pop())
+    variant("order-60.json", lambda d: d["basis"].update(order=60))
+    variant("mdp-oa-with-sa-basis.json", lambda d: d.update(mdp="oa"))
+    variant("negative-seed.json", lambda d: d["training"].update(seed=-1))
+    variant("string-weight.json", lambda d: d["weights"][0].__setitem__(3, "1.5"))
+    variant("zero-scale.json", lambda d: d["basis"]["inputs"][0].update(scale=0))
+    variant("extra-feature.json", lambda d: d["basis"].update(extra_features=["previous_action_left"]))
+    text = json.dumps(sa, separators=(",", ":"))
+    write("policy_json", "huge-number.json", text.replace(str(sa["weights"][0][0]), "1e999", 1))
+    write("policy_json", "truncated.json", text[: len(text) // 2])
+    write("policy_json", "deep-nesting.json", "[" * 2000 + "]" * 2000)
+    write("policy_json", "not-an-object.json", "[1, 2, 3]")
+
+
 def remove_old_seeds():
     for loader in os.listdir(ROOT) if os.path.isdir(ROOT) else []:
         for name in os.listdir(os.path.join(ROOT, loader)):
@@ -277,3 +313,4 @@ if __name__ == "__main__":
     tiled_json()
     tiled_tmx()
     tiled_data()
+    policy_json()

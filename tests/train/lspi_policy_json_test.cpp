@@ -174,7 +174,9 @@ TEST(LspiPolicyJson, MissingAndMalformedFiles) {
   ASSERT_FALSE(none.ok());
   EXPECT_NE(none.message().find(missing), std::string::npos);
   EXPECT_NE(none.message().find("cannot open"), std::string::npos);
-  for (const char* text : {"", "{", "[1, 2]", "{\"format\": \"sgrl-policy\",}", "nul"}) {
+  // 1e999 is valid JSON syntax but overflows a double: nlohmann throws out_of_range
+  // there, not parse_error (found by fuzz_policy_json).
+  for (const char* text : {"", "{", "[1, 2]", "{\"format\": \"sgrl-policy\",}", "nul", "{\"version\": 1e999}"}) {
     const std::string path = writeText(dir, "broken.json", text);
     const Result<PolicyFile> read = readPolicyJson(path);
     ASSERT_FALSE(read.ok()) << text;
