@@ -1,9 +1,21 @@
 #include "lspi.h"
 
 #include <cmath>
+#include <random>
 #include <string>
 
 namespace sgrl::tools {
+
+const char* initialPolicyName(InitialPolicy policy) {
+  return policy == InitialPolicy::UniformRandom ? "random" : "first";
+}
+
+bool parseInitialPolicy(const std::string& name, InitialPolicy& out) {
+  if (name == "first") out = InitialPolicy::FirstAction;
+  else if (name == "random") out = InitialPolicy::UniformRandom;
+  else return false;
+  return true;
+}
 
 Result<LspiResult> runLspi(const SampleSet& samples, const LspiSettings& settings) {
   if (!(settings.gamma >= 0.0 && settings.gamma < 1.0)) return Error{"LSPI gamma must be in [0, 1)"};
@@ -25,7 +37,13 @@ Result<LspiResult> runLspi(const SampleSet& samples, const LspiSettings& setting
   LspiResult result;
   std::vector<int> previousNext;
   for (int iteration = 1; iteration <= settings.maxIterations; ++iteration) {
-    const std::vector<int> next = greedyNextActions(samples, std::span<const double>(w.data(), n));
+    std::vector<int> next = greedyNextActions(samples, std::span<const double>(w.data(), n));
+    if (iteration == 1 && settings.initialWeights.empty() &&
+        settings.initialPolicy == InitialPolicy::UniformRandom) {
+      std::mt19937_64 rng(settings.initialPolicySeed);
+      std::uniform_int_distribution<int> draw(0, samples.actionCount() - 1);
+      for (int& action : next) action = draw(rng);
+    }
     LspiIteration info;
     if (previousNext.empty()) {
       info.policyChanges = samples.size();

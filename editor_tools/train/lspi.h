@@ -2,10 +2,14 @@
 // Least-Squares Policy Iteration (paper Algorithm 2; Lagoudakis and Parr 2003;
 // SPEC.md section 8) on a fixed SampleSet (lstdq.h).
 //
-//   w <- initialWeights (zeros by default: every action ties, the first policy
-//        always picks action 0)
+//   w <- initialWeights (zeros by default: every action ties)
 //   repeat (iteration = one LSTDQ solve, at most maxIterations):
 //     pi(s') = argmax_a phi_s' . w_a   (ties -> lowest action index)
+//              in the first iteration from zero weights, initialPolicy decides:
+//              FirstAction: action 0 everywhere (the tie rule; Lagoudakis and
+//              Parr's reference code), UniformRandom: a seeded uniform draw per
+//              sample (the policy that collected the samples, when they were drawn
+//              at random)
 //     w' = LSTDQ(samples, pi)          (A + lambda I) w' = b
 //     change = ||w' - w||_2;  w <- w'
 //   until change < epsilon
@@ -21,7 +25,9 @@
 // solve of size K*k. Single-threaded and deterministic.
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "lstdq.h"
@@ -32,12 +38,25 @@ namespace sgrl::tools {
 /// SPEC 8 navigation ridge: 1.7e-3 x sampleCount (about 100 for 60,000 samples).
 inline double navigationRidge(std::size_t sampleCount) { return 1.7e-3 * static_cast<double>(sampleCount); }
 
+/// The policy the first iteration evaluates when LSPI starts from zero weights (the
+/// paper's Algorithm 2 takes pi_0 as an input and does not say which).
+enum class InitialPolicy {
+  FirstAction,    ///< action 0 for every next state (the tie rule at w = 0)
+  UniformRandom,  ///< a uniform random action per sample, drawn from initialPolicySeed
+};
+const char* initialPolicyName(InitialPolicy policy);          ///< "first" or "random"
+bool parseInitialPolicy(const std::string& name, InitialPolicy& out);
+
 struct LspiSettings {
   double gamma = 0.9;               ///< discount factor, in [0, 1)
   double ridge = 0.0;               ///< lambda >= 0; see navigationRidge()
   double epsilon = 1e-4;            ///< stop when ||w - w'||_2 < epsilon; > 0
   int maxIterations = 20;           ///< >= 1
   std::vector<double> initialWeights;  ///< empty: zeros; else K*k weights (block layout)
+  /// Used only when initialWeights is empty (with initial weights, their greedy policy
+  /// is the first one).
+  InitialPolicy initialPolicy = InitialPolicy::FirstAction;
+  std::uint64_t initialPolicySeed = 0;  ///< UniformRandom: seed of its std::mt19937_64
   /// Called after every LSTDQ solve with the 1-based iteration and its weight change
   /// (for live progress on a terminal); may be empty.
   std::function<void(int iteration, double weightChange)> onIteration;

@@ -107,6 +107,8 @@ Result<TrainingOutcome> trainPolicy(std::span<const Grid> maps, const std::strin
   lspi.epsilon = settings.epsilon;
   lspi.maxIterations = settings.maxIterations;
   lspi.ridge = settings.lambda(sampleSet.size());
+  lspi.initialPolicy = settings.initialPolicy;
+  lspi.initialPolicySeed = deriveSeed(seed, 3);
   lspi.onIteration = progress.iteration;
   Result<LspiResult> solved = runLspi(sampleSet, lspi);
   if (!solved) return Error{solved.message()};
@@ -130,6 +132,7 @@ Result<TrainingOutcome> trainPolicy(std::span<const Grid> maps, const std::strin
   info.reward = oa ? oaRewardDescription(settings.sampling.oa) : "sa";
   info.map = mapDescription;
   info.details["variant"] = settings.variant;
+  info.details["initial_policy"] = initialPolicyName(settings.initialPolicy);
   info.details["maps"] = maps.size();
   info.details["decisions_per_action"] = settings.sampling.decisionsPerAction;
   info.details["episodes"] = outcome.sampling.episodes;

@@ -58,6 +58,8 @@ struct TrainingSettings {
   double ridgePerSample = 1.7e-3;    ///< lambda = ridgePerSample x N (SPEC 8) unless ridge is set
   std::optional<double> ridge;       ///< absolute lambda, >= 0
   std::string variant = "default";   ///< "default" or "paper" (policy file only)
+  /// pi_0 of LSPI; UniformRandom draws from deriveSeed(seed, 3)
+  InitialPolicy initialPolicy = InitialPolicy::FirstAction;
   double lambda(std::size_t samples) const {
     return ridge ? *ridge : ridgePerSample * static_cast<double>(samples);
   }

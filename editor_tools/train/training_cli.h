@@ -23,6 +23,10 @@ inline void addTrainingOptions(CLI::App& sub, TrainingOptions& o, bool withMdp) 
   sub.add_option("--gamma", o.gamma, "Discount factor")->capture_default_str();
   sub.add_option("--epsilon", o.epsilon, "LSPI stops when the weight change is below this")->capture_default_str();
   sub.add_option("--max-iterations", o.maxIterations, "LSPI iteration limit")->capture_default_str();
+  sub.add_option("--initial-policy", o.initialPolicy,
+                 "Policy LSPI evaluates first: first (action 0 everywhere, as the reference LSPI code) or random "
+                 "(a seeded uniform action per sample, like the sampling policy)")
+      ->capture_default_str();
   sub.add_option("--decisions-per-action", o.decisionsPerAction, "Decisions a random sampling action is held")
       ->capture_default_str();
   sub.add_option("--random-maps", o.randomMaps, "With --map random: random maps per training, episodes cycle through them")

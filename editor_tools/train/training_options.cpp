@@ -46,6 +46,8 @@ Result<ResolvedTraining> resolveTrainingOptions(const TrainingOptions& options) 
   if (options.maxIterations < 1 || options.maxIterations > 1000)
     return Error{"--max-iterations must be 1 to 1000"};
   s.maxIterations = options.maxIterations;
+  if (!parseInitialPolicy(options.initialPolicy, s.initialPolicy))
+    return Error{"--initial-policy '" + options.initialPolicy + "' is not valid; expected first or random"};
   out.map = trainingMapChoice(options.map, options.office.empty() ? findOfficeMap() : options.office);
   if (options.randomMaps < 1 || options.randomMaps > 10000) return Error{"--random-maps must be 1 to 10000"};
   out.map.randomMapCount = options.randomMaps;

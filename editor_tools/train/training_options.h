@@ -26,6 +26,7 @@ struct TrainingOptions {
   int maxIterations = 20;
   int decisionsPerAction = 2;
   int randomMaps = 1;                ///< random maps per training
+  std::string initialPolicy = "first";  ///< LSPI pi_0: "first" (action 0) | "random" (seeded)
   std::string office;                ///< office map path; empty = findOfficeMap()
 };
 

@@ -8,9 +8,6 @@ file(MAKE_DIRECTORY "${WORK_DIR}")
 include("${CMAKE_CURRENT_LIST_DIR}/support/sgrl_cli.cmake")
 set(OFFICE "${SOURCE_DIR}/samples/office/office.tmj")
 
-
-
-
 # --- train: same seed, same bytes; another seed, other bytes ----------------------------
 foreach(name a b)
   expect_success(train --mdp oa --map random --reward concise --penalty --samples 3000 --seed 3 --quiet
@@ -26,6 +23,22 @@ if(NOT a STREQUAL b)
 endif()
 if(a STREQUAL c)
   message(FATAL_ERROR "different seeds wrote the same policy file")
+endif()
+
+# --- train --initial-policy random: seeded as well, and recorded in the file ------------
+foreach(name r1 r2)
+  expect_success(train --mdp oa --map random --reward concise --penalty --samples 3000 --seed 3 --quiet
+            --initial-policy random --office "${OFFICE}" -o "${WORK_DIR}/oa_${name}.json")
+endforeach()
+file(READ "${WORK_DIR}/oa_r1.json" r1)
+file(READ "${WORK_DIR}/oa_r2.json" r2)
+if(NOT r1 STREQUAL r2)
+  message(FATAL_ERROR "--initial-policy random: the same seed wrote different policy files")
+endif()
+string(JSON first_policy GET "${a}" training initial_policy)
+string(JSON random_policy GET "${r1}" training initial_policy)
+if(NOT first_policy STREQUAL "first" OR NOT random_policy STREQUAL "random")
+  message(FATAL_ERROR "training.initial_policy: '${first_policy}' by default, '${random_policy}' with random")
 endif()
 string(JSON mdp GET "${a}" mdp)
 string(JSON samples GET "${a}" training samples)
@@ -73,6 +86,7 @@ endif()
 expect_bad_input("--mdp" train --mdp xy -o "${WORK_DIR}/x.json" --quiet)
 expect_bad_input("--reward" train --reward dense -o "${WORK_DIR}/x.json" --quiet)
 expect_bad_input("--variant" train --variant fancy -o "${WORK_DIR}/x.json" --quiet)
+expect_bad_input("--initial-policy" train --initial-policy zero -o "${WORK_DIR}/x.json" --quiet)
 expect_bad_input("--samples" train --samples 0 -o "${WORK_DIR}/x.json" --quiet)
 expect_bad_input("missing.map" train --map "${WORK_DIR}/missing.map" -o "${WORK_DIR}/x.json" --quiet)
 expect_bad_input("--trainings" study --trainings 0 --quiet)

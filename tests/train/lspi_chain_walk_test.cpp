@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "train/lspi.h"
@@ -93,7 +94,10 @@ TEST(LspiChainWalk, ValueIterationGivesTheKnownOptimum) {
   for (int s = 1; s <= kStates; ++s) EXPECT_EQ(policy[s], s <= 10 ? kLeft : kRight) << "state " << s;
 }
 
-TEST(LspiChainWalk, FindsTheOptimalPolicyForEverySeed) {
+class LspiChainWalkFrom : public ::testing::TestWithParam<InitialPolicy> {};
+
+// Both first policies (action 0 everywhere, or a uniform random action per sample).
+TEST_P(LspiChainWalkFrom, FindsTheOptimalPolicyForEverySeed) {
   const Result<Basis> basis = Basis::create(chainBasis());
   ASSERT_TRUE(basis.ok()) << basis.message();
   ASSERT_EQ(basis->stateFeatureCount(), 5u);
@@ -102,7 +106,9 @@ TEST(LspiChainWalk, FindsTheOptimalPolicyForEverySeed) {
   settings.gamma = kGamma;
   settings.ridge = 1e-6;
   settings.maxIterations = 20;
+  settings.initialPolicy = GetParam();
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    settings.initialPolicySeed = 1000 + seed;
     const SampleSet samples = chainSamples(*basis, seed);
     ASSERT_EQ(samples.size(), 5000u);
     const Result<LspiResult> result = runLspi(samples, settings);
@@ -113,6 +119,46 @@ TEST(LspiChainWalk, FindsTheOptimalPolicyForEverySeed) {
       EXPECT_EQ(greedy(*basis, result->weights, s), optimal[s]) << "seed " << seed << ", state " << s;
     }
   }
+}
+
+INSTANTIATE_TEST_SUITE_P(InitialPolicies, LspiChainWalkFrom,
+                         ::testing::Values(InitialPolicy::FirstAction, InitialPolicy::UniformRandom),
+                         [](const ::testing::TestParamInfo<InitialPolicy>& info) {
+                           return std::string(initialPolicyName(info.param));
+                         });
+
+// The random first policy is drawn from its seed alone: the same seed gives the same
+// first solve bit for bit, another seed (or the first-action policy) a different one.
+TEST(LspiChainWalk, RandomFirstPolicyIsSeeded) {
+  const Result<Basis> basis = Basis::create(chainBasis());
+  ASSERT_TRUE(basis.ok());
+  const SampleSet samples = chainSamples(*basis, 3);
+  LspiSettings settings;
+  settings.gamma = kGamma;
+  settings.ridge = 1e-6;
+  const auto firstSolve = [&](InitialPolicy policy, std::uint64_t seed) {
+    LspiSettings one = settings;
+    one.initialPolicy = policy;
+    one.initialPolicySeed = seed;
+    one.maxIterations = 1;
+    const Result<LspiResult> result = runLspi(samples, one);
+    EXPECT_TRUE(result.ok()) << result.message();
+    return result.ok() ? result->weights : std::vector<double>{};
+  };
+  const std::vector<double> a = firstSolve(InitialPolicy::UniformRandom, 5);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, firstSolve(InitialPolicy::UniformRandom, 5));
+  EXPECT_NE(a, firstSolve(InitialPolicy::UniformRandom, 6));
+  EXPECT_NE(a, firstSolve(InitialPolicy::FirstAction, 5));
+  // The seed does not matter for the first-action policy.
+  EXPECT_EQ(firstSolve(InitialPolicy::FirstAction, 5), firstSolve(InitialPolicy::FirstAction, 6));
+
+  InitialPolicy parsed{};
+  EXPECT_TRUE(parseInitialPolicy("random", parsed));
+  EXPECT_EQ(parsed, InitialPolicy::UniformRandom);
+  EXPECT_TRUE(parseInitialPolicy("first", parsed));
+  EXPECT_EQ(parsed, InitialPolicy::FirstAction);
+  EXPECT_FALSE(parseInitialPolicy("Random", parsed));
 }
 
 TEST(LspiChainWalk, UnsampledActionIsSingularWithoutRidgeAndSolvableWithIt) {
