@@ -85,13 +85,18 @@ Result<Grid> parseMovingAiMap(std::string_view text, const std::string& source) 
       return importError(source, lineWhere(lines[extra].number),
                          "unexpected text after the " + std::to_string(height) + " map rows; expected end of file");
 
-  Grid grid(static_cast<int>(width), static_cast<int>(height));
+  // Every row's length before the grid exists: a short file must not allocate the
+  // width x height its header claims (a 50-byte file could otherwise take 256 MB).
   for (std::size_t r = 0; r < rowCount; ++r) {
     const Line& row = lines[next + r];
     if (row.text.size() != static_cast<std::size_t>(width))
       return importError(source, lineWhere(row.number),
                          "map row has " + std::to_string(row.text.size()) + " characters; expected width " +
                              std::to_string(width));
+  }
+  Grid grid(static_cast<int>(width), static_cast<int>(height));
+  for (std::size_t r = 0; r < rowCount; ++r) {
+    const Line& row = lines[next + r];
     const int y = static_cast<int>(height - 1 - static_cast<std::int64_t>(r));  // top row first in the file
     for (int x = 0; x < static_cast<int>(width); ++x) {
       const char c = row.text[static_cast<std::size_t>(x)];
