@@ -17,6 +17,19 @@ bool parseInitialPolicy(const std::string& name, InitialPolicy& out) {
   return true;
 }
 
+namespace {
+
+/// One uniform random action per sample: the random first policy.
+std::vector<int> uniformRandomActions(const SampleSet& samples, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> draw(0, samples.actionCount() - 1);
+  std::vector<int> actions(samples.size());
+  for (int& action : actions) action = draw(rng);
+  return actions;
+}
+
+}  // namespace
+
 Result<LspiResult> runLspi(const SampleSet& samples, const LspiSettings& settings) {
   if (!(settings.gamma >= 0.0 && settings.gamma < 1.0)) return Error{"LSPI gamma must be in [0, 1)"};
   if (!(settings.ridge >= 0.0) || !std::isfinite(settings.ridge)) return Error{"LSPI ridge lambda must be finite and >= 0"};
@@ -37,13 +50,10 @@ Result<LspiResult> runLspi(const SampleSet& samples, const LspiSettings& setting
   LspiResult result;
   std::vector<int> previousNext;
   for (int iteration = 1; iteration <= settings.maxIterations; ++iteration) {
-    std::vector<int> next = greedyNextActions(samples, std::span<const double>(w.data(), n));
-    if (iteration == 1 && settings.initialWeights.empty() &&
-        settings.initialPolicy == InitialPolicy::UniformRandom) {
-      std::mt19937_64 rng(settings.initialPolicySeed);
-      std::uniform_int_distribution<int> draw(0, samples.actionCount() - 1);
-      for (int& action : next) action = draw(rng);
-    }
+    const bool randomFirst = iteration == 1 && settings.initialWeights.empty() &&
+                             settings.initialPolicy == InitialPolicy::UniformRandom;
+    const std::vector<int> next = randomFirst ? uniformRandomActions(samples, settings.initialPolicySeed)
+                                              : greedyNextActions(samples, std::span<const double>(w.data(), n));
     LspiIteration info;
     if (previousNext.empty()) {
       info.policyChanges = samples.size();

@@ -1,5 +1,6 @@
-# Fuzz harnesses for the loaders of untrusted files: maps and policies (see docs/fuzzing.md). Each fuzz_<loader>.cpp
-# defines LLVMFuzzerTestOneInput and asserts the loader's contract.
+# Fuzz harnesses for the loaders of untrusted files: maps and policies (see
+# docs/fuzzing.md). Each fuzz_<loader>.cpp defines LLVMFuzzerTestOneInput and asserts
+# the loader's contract.
 #  - Always: replay_<loader> = harness + replay_main.cpp, and the ctest test
 #    fuzz.replay.<loader> replays corpus/<loader>/ (under ASan/UBSan in sanitizer builds).
 #  - clang with SGRL_FUZZ=ON: fuzz_<loader>, a libFuzzer binary (-fsanitize=fuzzer,
