@@ -32,6 +32,7 @@ endif()
 
 find_package(box2d 2.4 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)
 
 include(GNUInstallDirs)
 add_subdirectory(runtime)

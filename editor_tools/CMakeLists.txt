@@ -34,6 +34,19 @@ endfunction()
 sgrl_tool_part(import LIBS sgrl::runtime nlohmann_json::nlohmann_json ZLIB::ZLIB zstd::libzstd_shared tinyxml2::tinyxml2 sgrl_stb)
 sgrl_tool_part(render LIBS sgrl::runtime sgrl_stb)
 sgrl_tool_part(train LIBS sgrl::runtime nlohmann_json::nlohmann_json sgrl_tools_import sgrl_tools_render)
+# Baking levels: needs SHA-256 (OpenSSL's libcrypto) and the bundled policies as data.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+sgrl_tool_part(bake LIBS sgrl::runtime nlohmann_json::nlohmann_json sgrl_tools_import sgrl_tools_train OpenSSL::Crypto)
+set(bundled_policy_header "${CMAKE_CURRENT_BINARY_DIR}/generated/bundled_policy_data.h")
+add_custom_command(OUTPUT "${bundled_policy_header}"
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${bundled_policy_header}
+    -DSA=${PROJECT_SOURCE_DIR}/samples/policies/sa.json -DOA=${PROJECT_SOURCE_DIR}/samples/policies/oa.json
+    -P "${PROJECT_SOURCE_DIR}/cmake/embed_policies.cmake"
+  DEPENDS "${PROJECT_SOURCE_DIR}/samples/policies/sa.json" "${PROJECT_SOURCE_DIR}/samples/policies/oa.json"
+    "${PROJECT_SOURCE_DIR}/cmake/embed_policies.cmake"
+  COMMENT "Embedding the bundled policies")
+target_sources(sgrl_tools_bake PRIVATE "${bundled_policy_header}")
+target_include_directories(sgrl_tools_bake PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 set(SGRL_TOOL_LIBRARIES ${SGRL_TOOL_LIBRARIES} PARENT_SCOPE)
 
 # The `sgrl` command-line tool: one file per subcommand under cli/.

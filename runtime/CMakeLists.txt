@@ -1,6 +1,7 @@
 # The runtime a game links. Each folder under src/ is one module, built as its own
 # static library so that modules stay independent; sgrl::runtime bundles them all.
-# Dependencies: Box2D, Eigen and the standard library only (never editor_tools/).
+# Dependencies: Box2D, Eigen, zlib (CRC-32 of baked assets) and the standard library only
+# (never editor_tools/).
 
 set(SGRL_RUNTIME_MODULES "")
 
@@ -37,6 +38,7 @@ sgrl_runtime_module(subgoal DEPS grid distance search)
 sgrl_runtime_module(physics DEPS grid LIBS box2d::box2d)
 sgrl_runtime_module(robot DEPS grid physics)
 sgrl_runtime_module(policy DEPS robot LIBS Eigen3::Eigen)
+sgrl_runtime_module(asset DEPS grid distance subgoal policy LIBS ZLIB::ZLIB)
 
 add_library(sgrl_runtime INTERFACE)
 add_library(sgrl::runtime ALIAS sgrl_runtime)

@@ -1,8 +1,9 @@
-// `sgrl export <map> --layer grid|alert|distance -o FILE`: a raw layer as CSV.
+// `sgrl export <map|level.nav> --layer grid|alert|distance -o FILE`: a raw layer as CSV.
 // Rows run top-down, as in images and MovingAI files (the opposite of Grid's rows).
 #include <charconv>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "command.h"
@@ -54,10 +55,15 @@ int run(const ExportOptions& options) {
   if (options.layer == "grid") {
     csv = topDownCsv(grid, [&](std::string& out, int x, int y) { out += grid.blocked(x, y) ? '1' : '0'; });
   } else {
-    if (Status size = checkDistanceMapSize(grid); !size) return badInput(size.message());
-    const DistanceMap distances(grid);
+    // A baked level carries its distance map and planning grid; a map file builds them.
+    std::optional<DistanceMap> built;
+    if (!source->asset) {
+      if (Status size = checkDistanceMapSize(grid); !size) return badInput(size.message());
+      built.emplace(grid);
+    }
+    const DistanceMap& distances = source->asset ? source->asset->distanceMap() : *built;
     if (options.layer == "alert") {
-      const Grid planning = planningGrid(distances, source->alert);
+      const Grid planning = source->asset ? source->asset->planningGrid() : planningGrid(distances, source->alert);
       csv = topDownCsv(planning, [&](std::string& out, int x, int y) { out += planning.blocked(x, y) ? '1' : '0'; });
     } else {
       csv = topDownCsv(grid, [&](std::string& out, int x, int y) { appendExact(out, distances.distance(x, y)); });

@@ -1,4 +1,4 @@
-// `sgrl path <map> --from X,Y --to X,Y [--json]`: one Simple Subgoal Graph query in
+// `sgrl path <map|level.nav> --from X,Y --to X,Y [--json]`: one Simple Subgoal Graph query in
 // world coordinates (SPEC 1), with the statistics of everything it used: distance map,
 // alert areas, graph construction, H-time and the refined path.
 #include <nlohmann/json.hpp>
@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@
 
 #include "command.h"
 #include "map_source.h"
+#include "sgrl/nav_asset.h"
 #include "sgrl/subgoal_graph.h"
 #include "sgrl/subgoal_hierarchy.h"
 #include "sgrl/two_level_subgoal_graph.h"
@@ -28,6 +30,7 @@ struct PathOptions {
   bool noAlert = false;
   int snapRadius = kDefaultSnapRadius;
   std::string graph = "simple";
+  CLI::Option* graphOption = nullptr;
 };
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
@@ -58,30 +61,71 @@ std::string kindName(const SubgoalHierarchy& graph) {
   return std::string("hierarchy (") + hierarchySearchName(graph.search()) + " search)";
 }
 
-template <class Graph, class Workspace>
-int answer(const PathOptions& options, const MapSource& source, const Grid& planning, Vec2 from, Vec2 to,
-           nlohmann::json& report) {
-  const Grid& grid = source.map.grid;
-  const auto buildStart = std::chrono::steady_clock::now();
-  Result<Graph> graph = Graph::build(planning);
-  const double buildMs = millisecondsSince(buildStart);
-  if (!graph) return badInput(graph.message());
-  report["graph"] = {{"kind", kindName(*graph)},
-                     {"subgoals", graph->subgoalCount()},
-                     {"edges", graph->edgeCount()},
-                     {"build_ms", buildMs},
-                     {"memory_bytes", graph->memoryBytes()}};
+/// The graph a query runs on: built from the map here, or loaded from a .nav.
+struct QueryGraph {
+  nlohmann::json stats;  ///< kind, subgoals, edges, build_ms or load_ms, memory_bytes
+  std::string summary;   ///< the "graph:" line of the text report
+  std::function<void(Cell, Cell, GridPath&)> findPath;
+};
 
+template <class Graph, class Workspace>
+Result<QueryGraph> buildGraph(const PathOptions& options, const Grid& planning) {
+  const auto buildStart = std::chrono::steady_clock::now();
+  Result<Graph> built = Graph::build(planning);
+  const double buildMs = millisecondsSince(buildStart);
+  if (!built) return built.error();
+  auto graph = std::make_shared<Graph>(std::move(*built));
+  auto workspace = std::make_shared<Workspace>();
+  QueryGraph query;
+  query.stats = {{"kind", kindName(*graph)},
+                 {"subgoals", graph->subgoalCount()},
+                 {"edges", graph->edgeCount()},
+                 {"build_ms", buildMs},
+                 {"memory_bytes", graph->memoryBytes()}};
+  char line[256];
+  std::snprintf(line, sizeof line, "%s subgoal graph, %zu subgoals, %zu edges, built in %.2f ms",
+                std::string(kindName(*graph)).c_str(), graph->subgoalCount(), graph->edgeCount(), buildMs);
+  query.summary = line;
+  const int snapRadius = options.snapRadius;
+  query.findPath = [graph, workspace, snapRadius](Cell a, Cell b, GridPath& out) {
+    graph->findPath(a, b, *workspace, out, snapRadius);
+  };
+  return query;
+}
+
+QueryGraph bakedGraph(const PathOptions& options, const MapSource& source, double loadMs) {
+  const std::shared_ptr<const NavAsset> asset = source.asset;
+  auto workspace = std::make_shared<NavQueryWorkspace>();
+  QueryGraph query;
+  query.stats = {{"kind", asset->graphDescription()},
+                 {"subgoals", asset->subgoalCount()},
+                 {"edges", asset->edgeCount()},
+                 {"load_ms", loadMs},
+                 {"baked", true}};
+  char line[256];
+  std::snprintf(line, sizeof line, "%s subgoal graph, %zu subgoals, %zu edges, baked (level loaded in %.2f ms)",
+                asset->graphDescription().c_str(), asset->subgoalCount(), asset->edgeCount(), loadMs);
+  query.summary = line;
+  const int snapRadius = options.snapRadius;
+  query.findPath = [asset, workspace, snapRadius](Cell a, Cell b, GridPath& out) {
+    asset->findPath(a, b, *workspace, out, snapRadius);
+  };
+  return query;
+}
+
+int answer(const PathOptions& options, const MapSource& source, const Grid& planning, Vec2 from, Vec2 to,
+           QueryGraph& graph, nlohmann::json& report) {
+  const Grid& grid = source.map.grid;
+  report["graph"] = graph.stats;
   const Cell startCell = grid.worldToCell(from), goalCell = grid.worldToCell(to);
-  Workspace workspace;
   GridPath path;
-  graph->findPath(startCell, goalCell, workspace, path, options.snapRadius);  // warm-up
+  graph.findPath(startCell, goalCell, path);  // warm-up
   // H-time: median of repeated queries on the warm workspace (SPEC 4: connect + search).
   std::vector<double> times;
   const auto budgetStart = std::chrono::steady_clock::now();
   while (times.size() < 101 && (times.size() < 5 || millisecondsSince(budgetStart) < 200.0)) {
     const auto t0 = std::chrono::steady_clock::now();
-    graph->findPath(startCell, goalCell, workspace, path, options.snapRadius);
+    graph.findPath(startCell, goalCell, path);
     times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   }
   std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
@@ -140,14 +184,16 @@ int answer(const PathOptions& options, const MapSource& source, const Grid& plan
   if (options.noAlert) {
     std::printf("alert:      none (--no-alert: planning on the raw map)\n");
   } else {
-    std::printf("distance:   built in %.2f ms, max distance %g\n", report["distance_map"]["build_ms"].get<double>(),
-                report["distance_map"]["max_distance"].get<double>());
+    if (report["distance_map"]["build_ms"].is_null())
+      std::printf("distance:   baked, max distance %g\n", report["distance_map"]["max_distance"].get<double>());
+    else
+      std::printf("distance:   built in %.2f ms, max distance %g\n", report["distance_map"]["build_ms"].get<double>(),
+                  report["distance_map"]["max_distance"].get<double>());
     std::printf("alert:      %zu cells, threshold %g = robot radius %g + safety %g\n",
                 report["alert"]["alert_cells"].get<std::size_t>(), source.alert.threshold(),
                 source.alert.robotRadius, source.alert.safetyDistance);
   }
-  std::printf("graph:      %s subgoal graph, %zu subgoals, %zu edges, built in %.2f ms\n", std::string(kindName(*graph)).c_str(),
-              graph->subgoalCount(), graph->edgeCount(), buildMs);
+  std::printf("graph:      %s\n", graph.summary.c_str());
   std::printf("query:      cell %d,%d%s -> cell %d,%d%s: %s\n", path.start.x, path.start.y,
               path.startSnapped ? " (snapped)" : "", path.goal.x, path.goal.y, path.goalSnapped ? " (snapped)" : "",
               std::string(toString(path.status)).c_str());
@@ -171,7 +217,9 @@ int run(const PathOptions& options) {
   if (!to) return badInput("--to '" + options.to + "' is not valid; expected world coordinates X,Y such as 40,12.5");
   if (options.snapRadius < 0 || options.snapRadius > 1000)
     return badInput("--snap-radius " + std::to_string(options.snapRadius) + " is not valid; expected 0..1000 cells");
+  const auto loadStart = std::chrono::steady_clock::now();
   Result<MapSource> source = loadMapSource(options.map);
+  const double loadMs = millisecondsSince(loadStart);
   if (!source) return badInput(source.message());
   const Grid& grid = source->map.grid;
 
@@ -179,6 +227,22 @@ int run(const PathOptions& options) {
   report["map"] = source->map.sourcePath;
   report["size"] = {grid.width(), grid.height()};
   report["cell_size"] = grid.cellSize();
+
+  if (source->asset) {
+    // A baked level: its own planning grid and graph, nothing rebuilt.
+    if (options.graphOption->count() > 0 || options.noAlert)
+      return badInput(std::string(options.noAlert ? "--no-alert" : "--graph") + " does not apply to the baked level '" +
+                      options.map.path + "' (its graph was built by sgrl bake, as " + source->asset->graphDescription() +
+                      "); bake it again to change it");
+    const NavAsset& asset = *source->asset;
+    report["distance_map"] = {{"build_ms", nullptr}, {"max_distance", asset.distanceMap().maxDistance()}};
+    report["alert"] = {{"robot_radius", asset.alert().robotRadius},
+                       {"safety_distance", asset.alert().safetyDistance},
+                       {"threshold", asset.alert().threshold()},
+                       {"alert_cells", alertCellCount(asset.distanceMap(), asset.alert())}};
+    QueryGraph graph = bakedGraph(options, *source, loadMs);
+    return answer(options, *source, asset.planningGrid(), *from, *to, graph, report);
+  }
 
   // Planning grid: obstacles plus alert cells (SPEC 3), or the raw map with --no-alert.
   Grid planning = grid;
@@ -198,11 +262,11 @@ int run(const PathOptions& options) {
     report["alert"] = nullptr;
   }
 
-  if (options.graph == "two-level")
-    return answer<TwoLevelSubgoalGraph, TwoLevelQueryWorkspace>(options, *source, planning, *from, *to, report);
-  if (options.graph == "hierarchy")
-    return answer<SubgoalHierarchy, SubgoalHierarchyWorkspace>(options, *source, planning, *from, *to, report);
-  return answer<SubgoalGraph, SubgoalQueryWorkspace>(options, *source, planning, *from, *to, report);
+  Result<QueryGraph> graph = options.graph == "two-level"   ? buildGraph<TwoLevelSubgoalGraph, TwoLevelQueryWorkspace>(options, planning)
+                             : options.graph == "hierarchy" ? buildGraph<SubgoalHierarchy, SubgoalHierarchyWorkspace>(options, planning)
+                                                            : buildGraph<SubgoalGraph, SubgoalQueryWorkspace>(options, planning);
+  if (!graph) return badInput(graph.message());
+  return answer(options, *source, planning, *from, *to, *graph, report);
 }
 
 const CommandRegistration registration{
@@ -215,7 +279,7 @@ const CommandRegistration registration{
       sub.add_flag("--json", options->json, "Print the result as JSON");
       sub.add_flag("--no-alert", options->noAlert,
                    "Plan on the raw map (no alert areas), as the MovingAI benchmarks do");
-      sub.add_option("--graph", options->graph,
+      options->graphOption = sub.add_option("--graph", options->graph,
                      "Graph: simple (the paper's SSG), two-level, or hierarchy (contraction hierarchy over the "
                      "two-level graph where it pays)")
           ->capture_default_str();

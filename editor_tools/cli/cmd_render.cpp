@@ -28,6 +28,7 @@ class RenderData {
   const Grid& grid() const { return source_.map.grid; }
   const AlertSettings& alert() const { return source_.alert; }
   const DistanceMap& distanceMap() {
+    if (source_.asset) return source_.asset->distanceMap();
     if (!distanceMap_) distanceMap_ = DistanceMap(grid());
     return *distanceMap_;
   }
@@ -41,27 +42,52 @@ class RenderData {
     return distances_;
   }
   const Grid& planning() {
+    if (source_.asset) return source_.asset->planningGrid();
     if (!planning_) planning_ = planningGrid(distanceMap(), alert());
     return *planning_;
   }
-  /// Builds the Simple Subgoal Graph of the planning grid (subgoals, edges and path
-  /// layers); call before subgoalGraph().
+  /// The subgoals and edges the subgoals, edges and path layers draw: a baked level's
+  /// own graph (all levels of a two-level graph), else the Simple Subgoal Graph of the
+  /// planning grid, built here. Call before subgoals() / edges().
   Status buildSubgoalGraph() {
-    if (graph_) return Status::success();
-    Result<SubgoalGraph> graph = SubgoalGraph::build(planning());
-    if (!graph) return graph.error();
-    graph_ = std::move(graph).value();
+    if (graphReady_) return Status::success();
+    if (const NavAsset* asset = source_.asset.get()) {
+      if (const SubgoalGraph* simple = asset->simpleGraph()) {
+        collectGraph(*simple);
+      } else {
+        const TwoLevelSubgoalGraph& twoLevel = asset->twoLevelGraph() ? *asset->twoLevelGraph() : asset->hierarchy()->twoLevel();
+        subgoals_ = twoLevel.clearance().subgoals();
+        for (std::uint32_t a = 0; a < twoLevel.subgoalCount(); ++a)
+          for (const std::uint32_t b : twoLevel.neighbours(a))
+            if (a < b) edges_.push_back({twoLevel.subgoal(a), twoLevel.subgoal(b)});
+      }
+    } else {
+      Result<SubgoalGraph> graph = SubgoalGraph::build(planning());
+      if (!graph) return graph.error();
+      graph_ = std::move(graph).value();
+      collectGraph(*graph_);
+    }
+    graphReady_ = true;
     return Status::success();
   }
-  const SubgoalGraph& subgoalGraph() const { return *graph_; }
-  /// --path "X,Y:X,Y" (world coordinates): the refined SSG path's cell centres.
+  const std::vector<Cell>& subgoals() const { return subgoals_; }
+  const std::vector<tools::CellEdge>& edges() const { return edges_; }
+  /// --path "X,Y:X,Y" (world coordinates): the refined path's cell centres, found by the
+  /// baked graph of a .nav or the Simple Subgoal Graph.
   Status computePath(const std::string& spec) {
     double x0, y0, x1, y1;
     char tail;
     if (std::sscanf(spec.c_str(), "%lf,%lf:%lf,%lf%c", &x0, &y0, &x1, &y1, &tail) != 4)
       return Error{"--path '" + spec + "' is not valid; expected world coordinates X,Y:X,Y such as 2.5,3.5:40,12"};
-    SubgoalQueryWorkspace workspace;
-    const GridPath path = subgoalGraph().findPath(Vec2{x0, y0}, Vec2{x1, y1}, workspace);
+    GridPath path;
+    const Cell start = grid().worldToCell(Vec2{x0, y0}), goal = grid().worldToCell(Vec2{x1, y1});
+    if (source_.asset) {
+      NavQueryWorkspace workspace;
+      source_.asset->findPath(start, goal, workspace, path);
+    } else {
+      SubgoalQueryWorkspace workspace;
+      graph_->findPath(start, goal, workspace, path);
+    }
     if (!path.found()) return Error{"--path '" + spec + "': " + std::string(toString(path.status)) +
                                     " on the planning grid (obstacles + alert cells); pick other points"};
     for (const Cell c : refineToCells(path.waypoints)) path_.push_back(grid().cellCenter(c.x, c.y));
@@ -70,7 +96,17 @@ class RenderData {
   const std::vector<Vec2>& pathPoints() const { return path_; }
 
  private:
+  void collectGraph(const SubgoalGraph& graph) {
+    subgoals_ = graph.clearance().subgoals();
+    for (std::uint32_t a = 0; a < graph.subgoalCount(); ++a)
+      for (const std::uint32_t b : graph.neighbours(a))
+        if (a < b) edges_.push_back({graph.subgoal(a), graph.subgoal(b)});
+  }
+
   std::optional<SubgoalGraph> graph_;
+  bool graphReady_ = false;
+  std::vector<Cell> subgoals_;
+  std::vector<tools::CellEdge> edges_;
   std::vector<Vec2> path_;
   const MapSource& source_;
   std::optional<DistanceMap> distanceMap_;
@@ -93,16 +129,9 @@ const Layer kLayers[] = {
      [](tools::Canvas& c, RenderData& d) { tools::drawAlertLayer(c, d.grid(), d.planning()); }},
     {"cells", "cell borders", [](tools::Canvas& c, RenderData& d) { tools::drawCellLinesLayer(c, d.grid()); }},
     {"subgoals", "subgoals",
-     [](tools::Canvas& c, RenderData& d) { tools::drawSubgoalLayer(c, d.grid(), d.subgoalGraph().clearance().subgoals()); }},
+     [](tools::Canvas& c, RenderData& d) { tools::drawSubgoalLayer(c, d.grid(), d.subgoals()); }},
     {"edges", "subgoal graph edges",
-     [](tools::Canvas& c, RenderData& d) {
-       const SubgoalGraph& graph = d.subgoalGraph();
-       std::vector<tools::CellEdge> edges;
-       for (std::uint32_t a = 0; a < graph.subgoalCount(); ++a)
-         for (const std::uint32_t b : graph.neighbours(a))
-           if (a < b) edges.push_back({graph.subgoal(a), graph.subgoal(b)});
-       tools::drawEdgeLayer(c, d.grid(), edges);
-     }},
+     [](tools::Canvas& c, RenderData& d) { tools::drawEdgeLayer(c, d.grid(), d.edges()); }},
     {"path", "SSG path (--path)", [](tools::Canvas& c, RenderData& d) { tools::drawPathLayer(c, d.pathPoints()); }},
 };
 
@@ -205,7 +234,8 @@ int run(const RenderOptions& options) {
   Result<MapSource> source = loadMapSource(options.map);
   if (!source) return badInput(source.message());
   const Grid& grid = source->map.grid;
-  if (Status size = checkDistanceMapSize(grid); !size) return badInput(size.message());
+  if (!source->asset)
+    if (Status size = checkDistanceMapSize(grid); !size) return badInput(size.message());
 
   const auto arrangement = tools::chooseArrangement(grid.width(), grid.height(), static_cast<int>(panels->size()));
   const double pixelsPerCell = options.scale > 0.0

@@ -1,5 +1,6 @@
 #include "map_source.h"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -22,24 +23,53 @@ Result<tools::DownsamplePolicy> parsePolicy(const std::string& name) {
 
 }  // namespace
 
+bool isNavAssetPath(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".nav";
+}
+
 void addMapSourceOptions(CLI::App& sub, MapSourceOptions& options) {
   sub.add_option("map", options.path,
-                 "Map file: MovingAI .map, image .png/.pgm/.bmp, ROS .yaml/.yml, Tiled .tmj/.json/.tmx")
+                 "Map file: MovingAI .map, image .png/.pgm/.bmp, ROS .yaml/.yml, Tiled .tmj/.json/.tmx, "
+                 "or a baked level .nav (sgrl bake)")
       ->required();
-  sub.add_option("--downsample", options.downsample,
+  options.downsampleOption = sub.add_option("--downsample", options.downsample,
                  "Merge N x N cells into one (integer >= 1; 1 keeps the map's cells)")
       ->capture_default_str();
-  sub.add_option("--downsample-policy", options.downsamplePolicy,
+  options.downsamplePolicyOption = sub.add_option("--downsample-policy", options.downsamplePolicy,
                  "When a merged cell is blocked: any (conservative), majority or all")
       ->capture_default_str();
-  sub.add_option("--robot-radius", options.robotRadius, "Robot radius in world units (> 0) for alert areas")
+  options.robotRadiusOption = sub.add_option("--robot-radius", options.robotRadius, "Robot radius in world units (> 0) for alert areas")
       ->capture_default_str();
-  sub.add_option("--safety", options.safetyDistance,
+  options.safetyOption = sub.add_option("--safety", options.safetyDistance,
                  "Safety distance in world units (>= 0); alert cells are closer than radius + safety")
       ->capture_default_str();
 }
 
+namespace {
+
+Result<MapSource> loadNavSource(const MapSourceOptions& options) {
+  for (const CLI::Option* fixed : {options.downsampleOption, options.downsamplePolicyOption, options.robotRadiusOption,
+                                   options.safetyOption})
+    if (fixed != nullptr && fixed->count() > 0)
+      return Error{fixed->get_name() + " does not apply to the baked level '" + options.path +
+                   "' (its cells and alert areas were fixed by sgrl bake); bake it again to change them"};
+  Result<NavAsset> asset = NavAsset::loadFile(options.path);
+  if (!asset) return asset.error();
+  MapSource source;
+  source.map.grid = asset->grid();
+  source.map.sourcePath = options.path;
+  source.map.format = "nav";
+  source.alert = asset->alert();
+  source.asset = std::make_shared<const NavAsset>(std::move(*asset));
+  return source;
+}
+
+}  // namespace
+
 Result<MapSource> loadMapSource(const MapSourceOptions& options) {
+  if (isNavAssetPath(options.path)) return loadNavSource(options);
   if (options.downsample < 1)
     return Error{"--downsample " + std::to_string(options.downsample) + " is not valid; expected an integer >= 1"};
   Result<tools::DownsamplePolicy> policy = parsePolicy(options.downsamplePolicy);
@@ -63,7 +93,7 @@ Result<MapSource> loadMapSource(const MapSourceOptions& options) {
   if (!imported) return imported.error();
   if (imported->grid.width() <= 0 || imported->grid.height() <= 0)
     return Error{"map file '" + options.path + "' has no cells"};
-  return MapSource{std::move(*imported), AlertSettings{options.robotRadius, options.safetyDistance}};
+  return MapSource{std::move(*imported), AlertSettings{options.robotRadius, options.safetyDistance}, nullptr};
 }
 
 Status checkDistanceMapSize(const Grid& grid) {

@@ -1,15 +1,19 @@
 #pragma once
 // The map argument every map-reading subcommand shares: the positional <map> file,
 // --downsample, --robot-radius and --safety, validated the same way everywhere,
-// and imported through sgrl::tools::importMap. (A baked .nav asset joins here later.)
+// and imported through sgrl::tools::importMap; or a baked level (.nav), loaded through
+// the runtime's NavAsset loader, whose grid, distance map, alert settings and graph are
+// then used as baked (nothing is rebuilt).
 
 #include <CLI/CLI.hpp>
 
+#include <memory>
 #include <string>
 
 #include "import/import_map.h"
 #include "sgrl/alert_areas.h"
 #include "sgrl/distance_map.h"
+#include "sgrl/nav_asset.h"
 #include "sgrl/result.h"
 
 namespace sgrl::cli {
@@ -21,16 +25,26 @@ struct MapSourceOptions {
   std::string downsamplePolicy = "any";
   double robotRadius = AlertSettings{}.robotRadius;
   double safetyDistance = AlertSettings{}.safetyDistance;
+  /// The options that a .nav fixes at bake time (set by addMapSourceOptions; an error
+  /// names any of them given with a .nav).
+  CLI::Option* downsampleOption = nullptr;
+  CLI::Option* downsamplePolicyOption = nullptr;
+  CLI::Option* robotRadiusOption = nullptr;
+  CLI::Option* safetyOption = nullptr;
 };
 
-/// Adds <map>, --downsample, --downsample-policy, --robot-radius and --safety to `sub`.
+/// Adds <map> (a map file or a .nav), --downsample, --downsample-policy, --robot-radius and --safety to `sub`.
 void addMapSourceOptions(CLI::App& sub, MapSourceOptions& options);
 
 /// A loaded map and the alert settings the options asked for.
 struct MapSource {
-  tools::ImportedMap map;
+  tools::ImportedMap map;  ///< for a .nav: its grid, format "nav"
   AlertSettings alert;
+  std::shared_ptr<const NavAsset> asset;  ///< the baked level, or null for a map file
 };
+
+/// True when path names a baked level (extension .nav, any case).
+bool isNavAssetPath(const std::string& path);
 
 /// Checks the option values, then imports the map. Every error is one line that
 /// names the option or file at fault and the fix (hand it to badInput).

@@ -94,6 +94,7 @@ class SubgoalGraph {
   }
 
  private:
+  friend class NavGraphCodec;  // writes and reads the arrays of a baked asset (runtime/src/asset)
   Grid grid_;
   SubgoalClearance clearance_;
   std::vector<std::uint32_t> offsets_;     // subgoalCount() + 1 entries

@@ -191,6 +191,7 @@ class SubgoalHierarchy {
   }
 
  private:
+  friend class NavGraphCodec;  // writes and reads the arrays of a baked asset (runtime/src/asset)
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   /// An edge from a node to a node of higher rank.
   struct UpEdge {

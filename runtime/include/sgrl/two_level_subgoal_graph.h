@@ -143,6 +143,7 @@ class TwoLevelSubgoalGraph {
   }
 
  private:
+  friend class NavGraphCodec;  // writes and reads the arrays of a baked asset (runtime/src/asset)
   friend class TwoLevelBuilder;
   friend class SubgoalHierarchy;  // builds its contraction hierarchy on the global level
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
@@ -152,6 +153,8 @@ class TwoLevelSubgoalGraph {
     std::uint16_t x, y;
   };
   std::uint32_t findEdge(std::uint32_t from, std::uint32_t to) const;
+  /// A serial no other graph of this process has (workspaces key their caches on it).
+  static std::uint64_t newSerial();
   /// Starts a query in ws: new stamp, empty heap, node records of this graph.
   void prepare(TwoLevelQueryWorkspace& ws) const;
   void linkGoal(Cell goal, std::uint32_t goalCode, TwoLevelQueryWorkspace& ws) const;

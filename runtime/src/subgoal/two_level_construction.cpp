@@ -338,7 +338,7 @@ class TwoLevelBuilder {
         if (via == kNone) continue;
         g.splits_[e] = {g.findEdge(a, via), g.findEdge(via, g.edges_[e].target)};
       }
-    g.serial_ = nextSerial.fetch_add(1);
+    g.serial_ = TwoLevelSubgoalGraph::newSerial();
   }
 
   TwoLevelSubgoalGraph& graph_;
@@ -385,6 +385,8 @@ Result<TwoLevelSubgoalGraph> TwoLevelSubgoalGraph::build(const Grid& planningGri
   TwoLevelBuilder(graph).run();
   return graph;
 }
+
+std::uint64_t TwoLevelSubgoalGraph::newSerial() { return nextSerial.fetch_add(1); }
 
 std::uint32_t TwoLevelSubgoalGraph::findEdge(std::uint32_t from, std::uint32_t to) const {
   const auto byTarget = [](const Edge& e, std::uint32_t id) { return e.target < id; };

@@ -1,0 +1,67 @@
+#pragma once
+// Baking a level: import a map, down-sample it, build its distance map, alert areas and
+// subgoal graph, add the policies and the provenance, and serialize it as a .nav asset
+// (sgrl/nav_asset.h, docs/asset-format.md). `sgrl bake` is this plus option parsing and
+// the atomic write; tests and benchmarks call it directly.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "import/import_map.h"
+#include "sgrl/nav_asset.h"
+#include "sgrl/result.h"
+
+namespace sgrl::tools {
+
+/// The version the tools write into every asset's provenance.
+inline constexpr const char* kToolVersion = "0.1.0";
+
+enum class BakeUnits {
+  Map,    ///< the map's own world units: metres for ROS maps, cells for the others
+  Cells,  ///< one cell (after down-sampling) is one world unit, origin at 0 (the paper's building maps)
+};
+
+struct BakeOptions {
+  std::string mapPath;
+  /// Cell size in the map's world units after down-sampling; 0 keeps the map's own.
+  /// Must be a whole multiple of the map's cell size (then downsample must be 1).
+  double cellSize = 0.0;
+  int downsample = 1;  ///< merge N x N cells into one, >= 1
+  DownsamplePolicy downsamplePolicy = DownsamplePolicy::AnyBlocked;
+  BakeUnits units = BakeUnits::Map;
+  double robotRadius = 0.3;     ///< world units of the baked level (after --units)
+  double safetyDistance = 0.9;  ///< world units of the baked level
+  NavGraphKind graph = NavGraphKind::Hierarchy;
+  SubgoalHierarchySettings hierarchy;
+  /// Policy files; empty: the bundled samples/policies/sa.json and oa.json.
+  std::string saPolicyPath, oaPolicyPath;
+  ImportOptions import;  ///< image threshold, Tiled collision layer and property
+};
+
+struct BakeStageTime {
+  std::string stage;  ///< "import", "distance map", "alert areas", "graph", "write"
+  double milliseconds = 0.0;
+};
+
+struct BakeOutput {
+  NavAsset asset;                  ///< as loaded back from bytes (so it is what a game gets)
+  std::vector<std::uint8_t> bytes; ///< the .nav file
+  std::vector<BakeStageTime> stages;
+  std::string sourceFormat;        ///< importer name
+};
+
+/// Called as each stage begins, with its name.
+using BakeProgress = std::function<void(const std::string& stage)>;
+
+/// Bakes options.mapPath. Errors name the option or file and the fix, in the words of the
+/// `sgrl bake` flags (--cell-size, --robot-radius, ...).
+Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& progress = {});
+
+/// A policy file's policy and its "training" object as text fields (JSON values).
+Result<NavPolicy> loadNavPolicy(const std::string& path, MdpKind expected);
+/// The bundled policy for mdp.
+Result<NavPolicy> bundledNavPolicy(MdpKind mdp);
+
+}  // namespace sgrl::tools

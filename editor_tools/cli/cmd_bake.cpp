@@ -1,0 +1,188 @@
+// `sgrl bake <map> -o level.nav [...]`: the offline part of SG-RL (paper 3.2, Fig. 2):
+// import a map, build its distance map, alert areas and subgoal graph, add the policies,
+// and write everything as one .nav asset that the runtime loads in milliseconds.
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "bake/bake.h"
+#include "command.h"
+#include "render/atomic_file.h"
+#include "train/terminal_progress.h"
+
+namespace sgrl::cli {
+namespace {
+
+struct BakeCommandOptions {
+  tools::BakeOptions bake;
+  std::string output;
+  std::string downsamplePolicy = "any";
+  std::string units = "map";
+  std::string graph = "hierarchy";
+  std::string policies;
+  double tableLimitMiB = static_cast<double>(SubgoalHierarchySettings{}.distanceTableByteLimit) / (1 << 20);
+  bool json = false;
+  bool quiet = false;
+};
+
+Result<DownsamplePolicy> parseDownsamplePolicy(const std::string& name) {
+  if (name == "any") return DownsamplePolicy::AnyBlocked;
+  if (name == "majority") return DownsamplePolicy::Majority;
+  if (name == "all") return DownsamplePolicy::AllBlocked;
+  return Error{"--downsample-policy '" + name + "' is not valid; expected any, majority or all"};
+}
+
+Result<NavGraphKind> parseGraph(const std::string& name) {
+  for (NavGraphKind kind : {NavGraphKind::Simple, NavGraphKind::TwoLevel, NavGraphKind::Hierarchy})
+    if (name == navGraphKindName(kind)) return kind;
+  return Error{"--graph '" + name + "' is not valid; expected simple, two-level or hierarchy"};
+}
+
+Status parsePolicies(const std::string& text, tools::BakeOptions& bake) {
+  if (text.empty()) return Status::success();
+  const auto comma = text.find(',');
+  if (comma == std::string::npos || comma == 0 || comma + 1 == text.size() || text.find(',', comma + 1) != std::string::npos)
+    return Error{"--policies '" + text + "' is not valid; expected two policy files SA,OA such as sa.json,oa.json"};
+  bake.saPolicyPath = text.substr(0, comma);
+  bake.oaPolicyPath = text.substr(comma + 1);
+  return Status::success();
+}
+
+std::string hex32(std::uint32_t value) {
+  char text[11];
+  std::snprintf(text, sizeof text, "0x%08x", value);
+  return text;
+}
+
+int run(BakeCommandOptions& options) {
+  tools::BakeOptions& bake = options.bake;
+  Result<DownsamplePolicy> policy = parseDownsamplePolicy(options.downsamplePolicy);
+  if (!policy) return badInput(policy.message());
+  bake.downsamplePolicy = *policy;
+  if (options.units != "map" && options.units != "cells")
+    return badInput("--units '" + options.units + "' is not valid; expected map (the map's own units) or cells");
+  bake.units = options.units == "cells" ? tools::BakeUnits::Cells : tools::BakeUnits::Map;
+  Result<NavGraphKind> graph = parseGraph(options.graph);
+  if (!graph) return badInput(graph.message());
+  bake.graph = *graph;
+  if (!(options.tableLimitMiB >= 0.0 && options.tableLimitMiB <= 1 << 20))
+    return badInput("--table-limit is not valid; expected 0..1048576 MiB");
+  bake.hierarchy.distanceTableByteLimit = static_cast<std::size_t>(options.tableLimitMiB * (1 << 20));
+  if (Status parsed = parsePolicies(options.policies, bake); !parsed) return badInput(parsed.message());
+  if (options.output.empty()) return badInput("no output file given; pass -o level.nav");
+  std::error_code ec;
+  if (std::filesystem::exists(options.output, ec) && std::filesystem::equivalent(options.output, bake.mapPath, ec))
+    return badInput("-o '" + options.output + "' is the map file itself; write the level to another file");
+
+  tools::TerminalProgress progress(options.quiet);
+  int stageNumber = 0;
+  Result<tools::BakeOutput> baked = tools::bakeLevel(bake, [&](const std::string& stage) {
+    progress.update("bake: [" + std::to_string(++stageNumber) + "/5] " + stage + " ...");
+  });
+  if (!baked) {
+    progress.finish();
+    return badInput(baked.message());
+  }
+  const std::string bytes(reinterpret_cast<const char*>(baked->bytes.data()), baked->bytes.size());
+  if (Status written = tools::writeFileAtomically(options.output, bytes); !written) {
+    progress.finish();
+    return badInput(written.message());
+  }
+  progress.update("bake: done");
+  progress.finish();
+
+  const NavAsset& asset = baked->asset;
+  const Grid& grid = asset.grid();
+  if (options.json) {
+    nlohmann::ordered_json report;
+    report["output"] = options.output;
+    report["source"] = bake.mapPath;
+    report["source_format"] = baked->sourceFormat;
+    report["bytes"] = baked->bytes.size();
+    report["width"] = grid.width();
+    report["height"] = grid.height();
+    report["cell_size"] = grid.cellSize();
+    report["origin"] = {grid.origin().x, grid.origin().y};
+    report["graph"] = asset.graphDescription();
+    report["subgoals"] = asset.subgoalCount();
+    report["edges"] = asset.edgeCount();
+    report["alert"] = {{"robot_radius", asset.alert().robotRadius},
+                       {"safety_distance", asset.alert().safetyDistance},
+                       {"alert_cells", alertCellCount(asset.distanceMap(), asset.alert())}};
+    nlohmann::ordered_json stages = nlohmann::ordered_json::object();
+    for (const auto& stage : baked->stages) stages[stage.stage] = stage.milliseconds;
+    report["stages_ms"] = stages;
+    nlohmann::ordered_json sections = nlohmann::ordered_json::array();
+    for (const NavSectionInfo& section : asset.sections())
+      sections.push_back({{"type", section.type}, {"size", section.size}, {"crc32", section.crc32}});
+    report["sections"] = sections;
+    std::printf("%s\n", report.dump(2).c_str());
+    return kExitOk;
+  }
+  std::printf("baked:     %s (%zu bytes) from %s (%s)\n", options.output.c_str(), baked->bytes.size(),
+              bake.mapPath.c_str(), baked->sourceFormat.c_str());
+  std::printf("grid:      %d x %d cells, cell size %g, origin (%g, %g)\n", grid.width(), grid.height(), grid.cellSize(),
+              grid.origin().x, grid.origin().y);
+  std::printf("alert:     radius %g + safety %g, %zu alert cells\n", asset.alert().robotRadius,
+              asset.alert().safetyDistance, alertCellCount(asset.distanceMap(), asset.alert()));
+  std::printf("graph:     %s, %zu subgoals, %zu edges\n", asset.graphDescription().c_str(), asset.subgoalCount(),
+              asset.edgeCount());
+  std::printf("sections: ");
+  for (const NavSectionInfo& section : asset.sections())
+    std::printf(" %s %llu B (%s)", section.type.c_str(), static_cast<unsigned long long>(section.size),
+                hex32(section.crc32).c_str());
+  std::printf("\nstages:   ");
+  for (const auto& stage : baked->stages) std::printf(" %s %.1f ms", stage.stage.c_str(), stage.milliseconds);
+  std::printf("\n");
+  return kExitOk;
+}
+
+const CommandRegistration registration{
+    "bake", "Bake a map into a .nav level asset (grid, distance map, alert areas, subgoal graph, policies)",
+    [](CLI::App& sub) -> CommandRun {
+      auto options = std::make_shared<BakeCommandOptions>();
+      tools::BakeOptions& bake = options->bake;
+      sub.add_option("map", bake.mapPath,
+                     "Map file: MovingAI .map, image .png/.pgm/.bmp, ROS .yaml/.yml, Tiled .tmj/.json/.tmx")
+          ->required();
+      sub.add_option("-o,--output", options->output, "The .nav file to write (replaced atomically)")->required();
+      sub.add_option("--cell-size", bake.cellSize,
+                     "Cell size after down-sampling, in the map's world units; a whole multiple of the map's cell "
+                     "size (0 keeps it)")
+          ->capture_default_str();
+      sub.add_option("--downsample", bake.downsample, "Merge N x N cells into one (integer >= 1)")->capture_default_str();
+      sub.add_option("--downsample-policy", options->downsamplePolicy,
+                     "When a merged cell is blocked: any (conservative), majority or all")
+          ->capture_default_str();
+      sub.add_option("--units", options->units,
+                     "World units of the level: map (the map's own: metres for ROS maps, cells otherwise) or cells "
+                     "(one cell is one unit, origin 0, as the paper's building maps)")
+          ->capture_default_str();
+      sub.add_option("--robot-radius", bake.robotRadius, "Robot radius in world units of the level (> 0)")
+          ->capture_default_str();
+      sub.add_option("--safety", bake.safetyDistance,
+                     "Safety distance in world units (>= 0); cells closer than radius + safety are alert cells")
+          ->capture_default_str();
+      sub.add_option("--graph", options->graph,
+                     "Graph: simple (the paper's SSG), two-level, or hierarchy (fastest queries; a distance table "
+                     "or contraction where it pays)")
+          ->capture_default_str();
+      sub.add_option("--table-limit", options->tableLimitMiB,
+                     "Hierarchy: largest distance table in MiB (10 bytes per pair of global subgoals)")
+          ->capture_default_str();
+      sub.add_option("--policies", options->policies,
+                     "SA and OA policy files SA,OA (sgrl train); default: the bundled samples/policies");
+      sub.add_flag("--json", options->json, "Print a JSON report: stage times, sizes, sections");
+      sub.add_flag("--quiet", options->quiet, "No progress lines on the terminal");
+      sub.footer(
+          "The same inputs give the same bytes: the asset holds no time stamp and no absolute path. "
+          "Check a level with `sgrl inspect level.nav` and look at it with `sgrl render level.nav`.\n"
+          "Example: sgrl bake samples/office/office.tmj -o office.nav --robot-radius 0.3 --safety 0.2");
+      return [options] { return run(*options); };
+    }};
+
+}  // namespace
+}  // namespace sgrl::cli

@@ -1,0 +1,31 @@
+#pragma once
+// Encoders and decoders of the .nav sections that are not graphs: GRID, DIST, ALRT, the
+// policies SAPL / OAPL and the text fields of BAKE (docs/asset-format.md). Decoders check
+// every value before use and return false with the reader holding the error.
+
+#include <string>
+#include <vector>
+
+#include "asset/byte_io.h"
+#include "sgrl/nav_asset.h"
+
+namespace sgrl::asset {
+
+void writeGrid(ByteWriter& out, const Grid& grid);
+bool readGrid(ByteReader& in, Grid& out);
+
+void writeDistances(ByteWriter& out, const DistanceMap& map);
+bool readDistances(ByteReader& in, const Grid& grid, DistanceMap& out);
+
+/// The alert settings and the planning grid; the stored planning grid must equal the one
+/// the distance map and settings give.
+void writeAlert(ByteWriter& out, const AlertSettings& alert, const Grid& planning);
+bool readAlert(ByteReader& in, const DistanceMap& map, AlertSettings& alert, Grid& planning);
+
+void writePolicy(ByteWriter& out, const NavPolicy& policy);
+bool readPolicy(ByteReader& in, MdpKind expected, NavPolicy& out);
+
+void writeTextFields(ByteWriter& out, const std::vector<NavTextField>& fields);
+bool readTextFields(ByteReader& in, const char* field, std::vector<NavTextField>& out);
+
+}  // namespace sgrl::asset
