@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "sgrl/result.h"
+
 namespace sgrl {
 
 /// A point or vector in world units.
@@ -38,6 +40,10 @@ class Grid {
   Grid() = default;
   /// All cells free. width, height >= 0; cellSize > 0 in world units per cell.
   Grid(int width, int height, double cellSize = 1.0, Vec2 origin = {});
+  /// A grid of the given cells (1 = blocked, 0 = free, index = y * width + x). Fails
+  /// unless width, height >= 0, cells.size() == width * height, every entry is 0 or 1,
+  /// and cellSize > 0 and the origin are finite.
+  static Result<Grid> fromCells(int width, int height, double cellSize, Vec2 origin, std::vector<std::uint8_t> cells);
 
   int width() const { return width_; }
   int height() const { return height_; }

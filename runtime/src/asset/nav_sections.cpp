@@ -42,12 +42,10 @@ bool readGrid(ByteReader& in, Grid& out) {
   if (!std::isfinite(originX) || !std::isfinite(originY)) return in.fail("origin_x", "the origin is not finite");
   std::vector<std::uint8_t> cells;
   if (!in.array("cells", cells, std::uint64_t{width} * height) || !in.expectEnd()) return false;
-  Grid grid(static_cast<int>(width), static_cast<int>(height), cellSize, Vec2{originX, originY});
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    if (cells[i] > 1) return in.fail("cells", "entry " + std::to_string(i) + " is " + std::to_string(cells[i]) + ", expected 0 (free) or 1 (blocked)");
-    if (cells[i]) grid.setBlocked(static_cast<int>(i % width), static_cast<int>(i / width));
-  }
-  out = std::move(grid);
+  Result<Grid> grid = Grid::fromCells(static_cast<int>(width), static_cast<int>(height), cellSize, Vec2{originX, originY},
+                                      std::move(cells));
+  if (!grid) return in.fail("cells", grid.message());
+  out = std::move(*grid);
   return true;
 }
 

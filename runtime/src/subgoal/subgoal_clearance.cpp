@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cstdlib>
+#include <vector>
 
 namespace sgrl {
 
@@ -16,36 +17,69 @@ bool isSubgoalCell(const Grid& grid, int x, int y) {
 
 SubgoalClearance::SubgoalClearance(const Grid& grid) : width_(grid.width()), height_(grid.height()) {
   assert(width_ <= kMaxSide && height_ <= kMaxSide);
-  clearances_.assign(grid.cellCount(), Clearances{{0, 0, 0, 0}, kFreeCell});
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) {
-      if (grid.blocked(x, y)) {
-        clearances_[index(x, y)].code = kBlockedCell;
-      } else if (isSubgoalCell(grid, x, y)) {
-        clearances_[index(x, y)].code = static_cast<std::uint32_t>(subgoals_.size());
-        subgoals_.push_back({x, y});
+  const std::size_t w = static_cast<std::size_t>(width_), h = static_cast<std::size_t>(height_);
+  clearances_.assign(w * h, Clearances{{0, 0, 0, 0}, kFreeCell});
+  if (w == 0 || h == 0) return;
+  // The occupancy with a blocked border one cell wide, so that neighbour reads need no
+  // bounds checks (cells outside the map are blocked, SPEC 2). Rebuilding a baked level
+  // runs this on every load, so it is written for speed: row pointers, no branches on
+  // the border.
+  const std::size_t pw = w + 2;
+  std::vector<std::uint8_t> stop(pw * (h + 2), 1);
+  const std::uint8_t* cells = grid.cells().data();
+  for (std::size_t y = 0; y < h; ++y)
+    for (std::size_t x = 0; x < w; ++x) stop[(y + 1) * pw + x + 1] = cells[y * w + x];
+
+  // Definition 1, in id order (row-major from the bottom-left).
+  for (std::size_t y = 0; y < h; ++y) {
+    const std::uint8_t* below = stop.data() + y * pw + 1;
+    const std::uint8_t* row = below + pw;
+    const std::uint8_t* above = row + pw;
+    Clearances* out = clearances_.data() + y * w;
+    for (std::size_t x = 0; x < w; ++x) {
+      // Bitwise, not short-circuit: on cluttered maps these tests are coin flips.
+      const unsigned free = row[x] ^ 1u, east = row[x + 1] ^ 1u, west = row[x - 1] ^ 1u;
+      const unsigned north = above[x] ^ 1u, south = below[x] ^ 1u;
+      const unsigned corner = (above[x + 1] & east & north) | (above[x - 1] & west & north) |
+                              (below[x - 1] & west & south) | (below[x + 1] & east & south);
+      if (!free) {
+        out[x].code = kBlockedCell;
+      } else if (corner) {
+        out[x].code = static_cast<std::uint32_t>(subgoals_.size());
+        subgoals_.push_back({static_cast<int>(x), static_cast<int>(y)});
       }
     }
+  }
+  // Movement stops at blocked cells, the border and subgoals.
+  for (const Cell& c : subgoals_) stop[static_cast<std::size_t>(c.y + 1) * pw + static_cast<std::size_t>(c.x) + 1] = 1;
 
   // One sweep per direction: a cell's clearance toward c is 0 when its neighbour along c
-  // stops movement (blocked, outside, or a subgoal), else that neighbour's clearance + 1.
-  const auto passable = [this](int x, int y) { return code(x, y) == kFreeCell; };
-  for (int y = 0; y < height_; ++y) {
-    for (int x = width_ - 1; x >= 0; --x)  // E
-      clearances_[index(x, y)].moves[0] =
-          passable(x + 1, y) ? static_cast<std::uint16_t>(clearances_[index(x + 1, y)].moves[0] + 1) : 0;
-    for (int x = 0; x < width_; ++x)  // W
-      clearances_[index(x, y)].moves[2] =
-          passable(x - 1, y) ? static_cast<std::uint16_t>(clearances_[index(x - 1, y)].moves[2] + 1) : 0;
+  // stops movement, else that neighbour's clearance + 1.
+  const auto step = [](std::uint8_t stops, std::uint16_t next) {  // branch-free: stops is 0 or 1
+    return static_cast<std::uint16_t>((next + 1u) & (stops - 1u));
+  };
+  for (std::size_t y = 0; y < h; ++y) {
+    const std::uint8_t* row = stop.data() + (y + 1) * pw + 1;
+    Clearances* out = clearances_.data() + y * w;
+    out[w - 1].moves[0] = 0;  // E: the border
+    for (std::size_t x = w - 1; x-- > 0;) out[x].moves[0] = step(row[x + 1], out[x + 1].moves[0]);
+    out[0].moves[2] = 0;  // W
+    for (std::size_t x = 1; x < w; ++x) out[x].moves[2] = step(row[x - 1], out[x - 1].moves[2]);
   }
-  for (int y = height_ - 1; y >= 0; --y)  // N
-    for (int x = 0; x < width_; ++x)
-      clearances_[index(x, y)].moves[1] =
-          passable(x, y + 1) ? static_cast<std::uint16_t>(clearances_[index(x, y + 1)].moves[1] + 1) : 0;
-  for (int y = 0; y < height_; ++y)  // S
-    for (int x = 0; x < width_; ++x)
-      clearances_[index(x, y)].moves[3] =
-          passable(x, y - 1) ? static_cast<std::uint16_t>(clearances_[index(x, y - 1)].moves[3] + 1) : 0;
+  for (std::size_t x = 0; x < w; ++x) clearances_[(h - 1) * w + x].moves[1] = 0;  // N
+  for (std::size_t y = h - 1; y-- > 0;) {
+    const std::uint8_t* above = stop.data() + (y + 2) * pw + 1;
+    Clearances* out = clearances_.data() + y * w;
+    const Clearances* next = out + w;
+    for (std::size_t x = 0; x < w; ++x) out[x].moves[1] = step(above[x], next[x].moves[1]);
+  }
+  for (std::size_t x = 0; x < w; ++x) clearances_[x].moves[3] = 0;  // S
+  for (std::size_t y = 1; y < h; ++y) {
+    const std::uint8_t* below = stop.data() + y * pw + 1;
+    Clearances* out = clearances_.data() + y * w;
+    const Clearances* next = out - w;
+    for (std::size_t x = 0; x < w; ++x) out[x].moves[3] = step(below[x], next[x].moves[3]);
+  }
 }
 
 bool SubgoalClearance::directHReachable(Cell a, Cell b) const {
