@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job of `make demo`: import the bundled office tilemap, build its
-# distance map and alert areas, and render them as the paper's Figure 3 a-c.
-# Later issues extend it to a baked level with NPCs moving.
+# distance map and alert areas, and render them as the paper's Figure 3 a-c; then bake
+# the office into a .nav level, inspect it, and render the baked level with a path.
 set -euo pipefail
 build_dir=${1:-build}
 if [[ ! -x "$build_dir/bin/sgrl" ]]; then
@@ -27,5 +27,13 @@ for layer in grid distance alert; do
   "$sgrl" export "$map" --layer "$layer" -o "$out/office_$layer.csv"
 done
 
+echo "== baking $map into $out/office.nav (the level a game loads)"
+"$sgrl" bake "$map" -o "$out/office.nav"
+echo "== inspecting the baked level (through the runtime loader, rebuilt and compared)"
+"$sgrl" inspect "$out/office.nav" --verify
+"$sgrl" render "$out/office.nav" -o "$out/office_nav.png" --layers grid,alert,alert+edges+subgoals,alert+path \
+  --path 3.5,3.5:46.5,46.5
+
 echo "wrote $out/office.png (Figure 3 a-c)"
 echo "      $out/office_{grid,distance,alert}.png and .csv (one layer each)"
+echo "      $out/office.nav (the baked level) and $out/office_nav.png (drawn from it)"

@@ -135,6 +135,10 @@ Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& pro
     return Error{"map '" + options.mapPath + "' is " + std::to_string(grid.width()) + " x " + std::to_string(grid.height()) +
                  " cells, over the " + std::to_string(DistanceMap::kMaxSide) +
                  " cells a side a level may have; use --downsample or --cell-size"};
+  if (grid.blockedCount() == grid.cellCount())
+    return Error{"every cell of '" + options.mapPath + "' is blocked after import (" + imported->format +
+                 "); for a Tiled map name the layer that holds the walls with --collision-layer (the automatic rule "
+                 "is in docs/importing-maps.md), for an image check its threshold"};
   if (options.units == BakeUnits::Cells) {
     grid.setCellSize(1.0);
     grid.setOrigin({0.0, 0.0});

@@ -173,6 +173,9 @@ const CommandRegistration registration{
       sub.add_option("--table-limit", options->tableLimitMiB,
                      "Hierarchy: largest distance table in MiB (10 bytes per pair of global subgoals)")
           ->capture_default_str();
+      sub.add_option("--collision-layer", bake.import.tiledCollisionLayer,
+                     "Tiled maps: the tile layer whose non-empty tiles are walls (default: the automatic rule of "
+                     "docs/importing-maps.md)");
       sub.add_option("--policies", options->policies,
                      "SA and OA policy files SA,OA (sgrl train); default: the bundled samples/policies");
       sub.add_flag("--json", options->json, "Print a JSON report: stage times, sizes, sections");
