@@ -107,8 +107,10 @@ bool NavGraphCodec::readTwoLevel(ByteReader& in, const Grid& planning, SubgoalCl
     if (global[id] > 1) return in.fail("global", "entry " + number(id) + " is " + number(global[id]) + ", expected 0 or 1");
 
   // Each subgoal's list: global neighbours, then local ones, each group by increasing id
-  // (findEdge searches the groups by bisection).
+  // (findEdge searches the groups by bisection). The edge records (target and its cell)
+  // are filled on the way; the expansion checks below read them, one record per look-up.
   const std::vector<Cell>& cells = clearance.subgoals();
+  std::vector<TwoLevelSubgoalGraph::Edge> edgeRecords(targets.size());
   for (std::uint32_t a = 0; a < n; ++a) {
     if (globalEnds[a] < offsets[a] || globalEnds[a] > offsets[a + 1])
       return in.fail("global_ends", "entry " + number(a) + " lies outside the subgoal's edge range");
@@ -120,15 +122,20 @@ bool NavGraphCodec::readTwoLevel(ByteReader& in, const Grid& planning, SubgoalCl
         return in.fail("edge_targets", "entry " + number(e) + " (of subgoal " + number(a) + ") is " + number(b) +
                                            ", expected another subgoal id below " + number(n) +
                                            " in the sorted " + (wantGlobal ? "global" : "local") + " group");
+      edgeRecords[e] = {b, static_cast<std::uint16_t>(cells[b].x), static_cast<std::uint16_t>(cells[b].y)};
     }
   }
   // An added edge a -> b through v: its halves are the edges a -> v and v -> b, and
   // c(a, v) + c(v, b) = h(a, b). Each half is then at least one cell shorter than the
   // whole, so every expansion ends after at most h(a, b) levels.
+  std::vector<TwoLevelSubgoalGraph::Split> splits(targets.size());
   std::size_t globalEdgeCount = 0, addedEdgeCount = 0;
-  for (std::uint32_t a = 0; a < n; ++a)
+  for (std::uint32_t a = 0; a < n; ++a) {
+    const Cell here = cells[a];
     for (std::uint32_t e = offsets[a]; e < offsets[a + 1]; ++e) {
-      const std::uint32_t b = targets[e];
+      const TwoLevelSubgoalGraph::Edge& edge = edgeRecords[e];
+      const std::uint32_t b = edge.target;
+      splits[e] = {first[e], second[e]};
       if (global[a] && global[b] && a < b) ++globalEdgeCount;
       if (first[e] == kNone && second[e] == kNone) continue;
       const auto bad = [&] {
@@ -136,13 +143,16 @@ bool NavGraphCodec::readTwoLevel(ByteReader& in, const Grid& planning, SubgoalCl
                                           ") does not name two edges a -> v -> b whose lengths add up to h(a, b)");
       };
       if (first[e] < offsets[a] || first[e] >= offsets[a + 1]) return bad();
-      const std::uint32_t v = targets[first[e]];
-      if (v == b || second[e] < offsets[v] || second[e] >= offsets[v + 1] || targets[second[e]] != b) return bad();
-      if (!nearlyEqual(octileDistance(cells[a], cells[v]) + octileDistance(cells[v], cells[b]),
-                       octileDistance(cells[a], cells[b])))
+      const TwoLevelSubgoalGraph::Edge& toMidpoint = edgeRecords[first[e]];
+      const std::uint32_t v = toMidpoint.target;
+      if (v == b || second[e] < offsets[v] || second[e] >= offsets[v + 1] || edgeRecords[second[e]].target != b)
+        return bad();
+      const Cell midpoint{toMidpoint.x, toMidpoint.y}, end{edge.x, edge.y};
+      if (!nearlyEqual(octileDistance(here, midpoint) + octileDistance(midpoint, end), octileDistance(here, end)))
         return bad();
       if (a < b) ++addedEdgeCount;
     }
+  }
 
   TwoLevelSubgoalGraph& g = out;
   g.grid_ = planning;
@@ -153,13 +163,8 @@ bool NavGraphCodec::readTwoLevel(ByteReader& in, const Grid& planning, SubgoalCl
   g.global_ = std::move(global);
   g.offsets_ = std::move(offsets);
   g.globalEnds_ = std::move(globalEnds);
-  g.edges_.resize(targets.size());
-  g.splits_.resize(targets.size());
-  for (std::size_t e = 0; e < targets.size(); ++e) {
-    const Cell c = g.cells_[targets[e]];
-    g.edges_[e] = {targets[e], static_cast<std::uint16_t>(c.x), static_cast<std::uint16_t>(c.y)};
-    g.splits_[e] = {first[e], second[e]};
-  }
+  g.edges_ = std::move(edgeRecords);
+  g.splits_ = std::move(splits);
   g.globalEdgeCount_ = globalEdgeCount;
   g.addedEdgeCount_ = addedEdgeCount;
   g.serial_ = TwoLevelSubgoalGraph::newSerial();
