@@ -40,6 +40,7 @@ sgrl_test_folder(policy LIBS sgrl::runtime)
 sgrl_test_folder(import LIBS sgrl::runtime sgrl_tools_import nlohmann_json::nlohmann_json ZLIB::ZLIB zstd::libzstd_shared tinyxml2::tinyxml2 sgrl_stb)
 sgrl_test_folder(render LIBS sgrl::runtime sgrl_tools_render sgrl_tools_import sgrl_stb)
 sgrl_test_folder(train LIBS sgrl::runtime sgrl_tools_train sgrl_tools_import)
+sgrl_test_folder(asset LIBS sgrl::runtime sgrl_tools_bake sgrl_tools_train sgrl_tools_import)
 
 # The plugin's C test, compiled by the C compiler only.
 add_executable(test_plugin_c "${PROJECT_SOURCE_DIR}/plugin/examples/c_smoke.c")

@@ -4,7 +4,8 @@
 #  - Always: replay_<loader> = harness + replay_main.cpp, and the ctest test
 #    fuzz.replay.<loader> replays corpus/<loader>/ (under ASan/UBSan in sanitizer builds).
 #  - clang with SGRL_FUZZ=ON: fuzz_<loader>, a libFuzzer binary (-fsanitize=fuzzer,
-#    address,undefined) over an instrumented copy of the importers, plus a ctest test
+#    address,undefined) over an instrumented copy of the importers (and, for nav_asset,
+#    of the runtime modules the .nav loader uses), plus a ctest test
 #    fuzz.corpus.<loader> that runs the corpus through it once.
 if(NOT TARGET sgrl_tools_import OR NOT TARGET sgrl_tools_train)
   return()
@@ -51,6 +52,20 @@ target_include_directories(sgrl_tools_import_fuzz PUBLIC "${PROJECT_SOURCE_DIR}/
 target_link_libraries(sgrl_tools_import_fuzz PUBLIC ${import_libraries})
 target_compile_options(sgrl_tools_import_fuzz PRIVATE ${fuzz_compile_flags})
 
+# The .nav loader (fuzz_nav_asset) reads through the runtime's asset module and builds
+# the graphs' query structures: those modules again, instrumented. Linked first, they
+# define every symbol of the modules, so the plain copies in sgrl::runtime stay unused.
+set(nav_fuzz_sources "")
+foreach(module IN ITEMS grid distance search subgoal asset)
+  get_target_property(module_sources sgrl_runtime_${module} SOURCES)
+  list(APPEND nav_fuzz_sources ${module_sources})
+endforeach()
+add_library(sgrl_runtime_nav_fuzz STATIC ${nav_fuzz_sources})
+target_include_directories(sgrl_runtime_nav_fuzz PUBLIC "${PROJECT_SOURCE_DIR}/runtime/include"
+  PRIVATE "${PROJECT_SOURCE_DIR}/runtime/src")
+target_link_libraries(sgrl_runtime_nav_fuzz PUBLIC sgrl::runtime ZLIB::ZLIB)
+target_compile_options(sgrl_runtime_nav_fuzz PRIVATE ${fuzz_compile_flags})
+
 foreach(harness IN LISTS harnesses)
   get_filename_component(name "${harness}" NAME_WE)
   string(REGEX REPLACE "^fuzz_" "" loader "${name}")
@@ -58,6 +73,9 @@ foreach(harness IN LISTS harnesses)
   target_include_directories(fuzz_${loader} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_options(fuzz_${loader} PRIVATE ${fuzz_compile_flags})
   target_link_options(fuzz_${loader} PRIVATE -fsanitize=fuzzer,address,undefined)
+  if(loader STREQUAL "nav_asset")
+    target_link_libraries(fuzz_${loader} PRIVATE sgrl_runtime_nav_fuzz)
+  endif()
   target_link_libraries(fuzz_${loader} PRIVATE sgrl_tools_import_fuzz sgrl_warnings)
   # -runs=0 executes every corpus file once and mutates nothing (the folder is not written).
   add_test(NAME fuzz.corpus.${loader}

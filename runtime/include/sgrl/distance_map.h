@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "sgrl/grid.h"
-#include "sgrl/result.h"
 
 namespace sgrl {
 
@@ -41,13 +40,6 @@ class DistanceMap {
   /// false only the grid's own blocked cells are obstacles.
   /// Throws std::invalid_argument if width or height exceeds kMaxSide.
   explicit DistanceMap(const Grid& grid, bool outsideIsBlocked = true);
-  /// A map from squared distances computed earlier (a baked asset): squared.size() must
-  /// equal grid.cellCount(), with 0 exactly on blocked cells and, on free cells, values
-  /// in 1..width^2 + height^2 (or kNoObstacle when outsideIsBlocked is false). These
-  /// checks keep every later read and update in bounds; that the values are the exact
-  /// transform is the caller's promise (the asset's CRC-32 guards it). O(cells).
-  static Result<DistanceMap> fromSquaredDistances(const Grid& grid, bool outsideIsBlocked,
-                                                  std::vector<std::int32_t> squared);
   /// Full build again for grid (any size), reusing this map's storage: no allocation
   /// when the size is unchanged. Same result and exceptions as the constructor.
   void rebuild(const Grid& grid, bool outsideIsBlocked = true);
@@ -82,7 +74,6 @@ class DistanceMap {
   const DistanceUpdateStats& lastUpdateStats() const { return stats_; }
 
  private:
-  void resizeScratch();
   void buildColumnDistances();
   void buildAllRows();
   void evaluateFreeRun(int y, int x0, int x1);

@@ -17,7 +17,8 @@
 //
 // Loading checks every size, offset, count, CRC-32 and cross-reference before use (node
 // indices in range, CSR offsets monotone and ending at the edge count, edge expansions
-// that terminate, finite policy weights of the right shape, layers that match the grid)
+// that terminate, finite policy weights of the right shape, layers that match the grid,
+// a distance map equal to the exact transform of the grid, recomputed)
 // and is all or nothing: an error value names the file, the section, the field and the
 // fix, and no half-loaded asset exists. A loaded asset answers every path query exactly
 // as the freshly built graph does.

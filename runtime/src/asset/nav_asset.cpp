@@ -3,6 +3,7 @@
 #include "sgrl/nav_asset.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <type_traits>
 
@@ -222,7 +223,7 @@ class NavAssetReader {
                                source + ": section " + section.info.type);
     };
     const auto damaged = [](const asset::ByteReader& reader) {
-      return Error{reader.error() + "; the file is damaged or was not written by sgrl: bake the level again with sgrl bake"};
+      return Error{reader.error() + "; bake the level again with sgrl bake"};
     };
     {
       auto in = readerFor(*find("GRID"));
@@ -278,6 +279,12 @@ Result<NavAsset> NavAsset::load(const std::uint8_t* data, std::size_t size, cons
 }
 
 Result<NavAsset> NavAsset::loadFile(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    return Error{"cannot open the level asset '" + path + "' (it does not exist; check the path)"};
+  if (!std::filesystem::is_regular_file(status))
+    return Error{"cannot read the level asset '" + path + "': it is not a regular file (a folder?); give the .nav file"};
   std::ifstream file(path, std::ios::binary | std::ios::ate);
   if (!file) return Error{"cannot open the level asset '" + path + "' (check the path and its read permission)"};
   const std::streamoff end = file.tellg();

@@ -60,9 +60,21 @@ bool readDistances(ByteReader& in, const Grid& grid, DistanceMap& out) {
   if (outside > 1) return in.fail("outside_is_blocked", std::to_string(outside) + " is not 0 or 1");
   std::vector<std::int32_t> squared;
   if (!in.array("squared_distances", squared, grid.cellCount()) || !in.expectEnd()) return false;
-  Result<DistanceMap> map = DistanceMap::fromSquaredDistances(grid, outside == 1, std::move(squared));
-  if (!map) return in.fail("squared_distances", map.message());
-  out = std::move(*map);
+  // Recomputed (one linear transform) and compared: a stored distance that claimed more
+  // clearance than the map has would put planned paths against the walls, and no cheap
+  // check short of the transform itself rules that out. The stored copy serves readers
+  // that map the file in place.
+  DistanceMap map(grid, outside == 1);
+  const std::vector<std::int32_t>& exact = map.squaredCellDistances();
+  for (std::size_t i = 0; i < exact.size(); ++i)
+    if (exact[i] != squared[i]) {
+      const std::size_t width = static_cast<std::size_t>(grid.width());
+      return in.fail("squared_distances", "cell (" + std::to_string(i % width) + ", " + std::to_string(i / width) +
+                                              "), a " + (grid.cells()[i] ? "blocked" : "free") + " cell, holds " +
+                                              std::to_string(squared[i]) + " but its exact squared distance is " +
+                                              std::to_string(exact[i]));
+    }
+  out = std::move(map);
   return true;
 }
 
@@ -154,6 +166,7 @@ bool readPolicy(ByteReader& in, MdpKind expected, NavPolicy& out) {
   if (actionCount != static_cast<std::uint32_t>(action_index::kCount))
     return in.fail("action_count", std::to_string(actionCount) + " is not " + std::to_string(action_index::kCount) +
                                        " (forward, left, right)");
+  if (Result<Basis> basis = Basis::create(spec); !basis) return in.fail("basis", basis.message());
   Result<Policy> created = Policy::create(expected, std::move(spec), static_cast<int>(actionCount), std::move(weights));
   if (!created) return in.fail("weights", created.message());
   policy.policy = std::move(*created);

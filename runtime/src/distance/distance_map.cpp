@@ -32,52 +32,16 @@ void DistanceMap::rebuild(const Grid& grid, bool outsideIsBlocked) {
   outsideIsBlocked_ = outsideIsBlocked;
   stats_ = {};
   // Every entry is overwritten below, so resize (which keeps old values) suffices.
-  squared_.resize(grid_.cellCount());
-  resizeScratch();
-  buildColumnDistances();
-  buildAllRows();
-}
-
-void DistanceMap::resizeScratch() {
   const std::size_t cells = grid_.cellCount();
-  maxDistanceCache_ = -1.0;
+  squared_.resize(cells);
   columnDistance_.resize(cells);
   envelopePositions_.resize(static_cast<std::size_t>(grid_.width()) + 2);
   envelopeValues_.resize(static_cast<std::size_t>(grid_.width()) + 2);
   rowScratch_.resize(static_cast<std::size_t>(grid_.width()));
   // Update scratch (stamps, spans) is sized by the next update if the shape changed.
   if (spanMin_.size() != static_cast<std::size_t>(grid_.height()) || stamp_.size() != cells) stamp_.clear();
-}
-
-Result<DistanceMap> DistanceMap::fromSquaredDistances(const Grid& grid, bool outsideIsBlocked,
-                                                      std::vector<std::int32_t> squared) {
-  if (grid.width() > kMaxSide || grid.height() > kMaxSide)
-    return Error{"distance map: grid of " + std::to_string(grid.width()) + " x " + std::to_string(grid.height()) +
-                 " cells exceeds the supported " + std::to_string(kMaxSide) + " cells per side"};
-  if (squared.size() != grid.cellCount())
-    return Error{"distance map: " + std::to_string(squared.size()) + " squared distances for a grid of " +
-                 std::to_string(grid.cellCount()) + " cells"};
-  const std::int64_t largest = std::int64_t{grid.width()} * grid.width() + std::int64_t{grid.height()} * grid.height();
-  const std::vector<std::uint8_t>& cells = grid.cells();
-  for (std::size_t i = 0; i < squared.size(); ++i) {
-    const std::int32_t value = squared[i];
-    const bool valid = cells[i] != 0 ? value == 0
-                                     : (value > 0 && (value <= largest || (!outsideIsBlocked && value == kNoObstacle)));
-    if (!valid) {
-      const int x = static_cast<int>(i % static_cast<std::size_t>(grid.width()));
-      const int y = static_cast<int>(i / static_cast<std::size_t>(grid.width()));
-      return Error{"distance map: cell (" + std::to_string(x) + ", " + std::to_string(y) + ") is " +
-                   (cells[i] != 0 ? "blocked" : "free") + " but its squared distance is " + std::to_string(value) +
-                   (cells[i] != 0 ? ", expected 0" : ", expected 1.." + std::to_string(largest))};
-    }
-  }
-  DistanceMap map;
-  map.grid_ = grid;
-  map.outsideIsBlocked_ = outsideIsBlocked;
-  map.squared_ = std::move(squared);
-  map.resizeScratch();
-  map.buildColumnDistances();
-  return map;
+  buildColumnDistances();
+  buildAllRows();
 }
 
 namespace {

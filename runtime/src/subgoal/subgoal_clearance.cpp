@@ -30,18 +30,20 @@ SubgoalClearance::SubgoalClearance(const Grid& grid) : width_(grid.width()), hei
   for (std::size_t y = 0; y < h; ++y)
     for (std::size_t x = 0; x < w; ++x) stop[(y + 1) * pw + x + 1] = cells[y * w + x];
 
-  // Definition 1, in id order (row-major from the bottom-left).
+  // Definition 1, in id order (row-major from the bottom-left). Row pointers start at
+  // the padded rows' first (border) cell: map cell x is entry x + 1.
   for (std::size_t y = 0; y < h; ++y) {
-    const std::uint8_t* below = stop.data() + y * pw + 1;
+    const std::uint8_t* below = stop.data() + y * pw;
     const std::uint8_t* row = below + pw;
     const std::uint8_t* above = row + pw;
     Clearances* out = clearances_.data() + y * w;
     for (std::size_t x = 0; x < w; ++x) {
+      const std::size_t c = x + 1;
       // Bitwise, not short-circuit: on cluttered maps these tests are coin flips.
-      const unsigned free = row[x] ^ 1u, east = row[x + 1] ^ 1u, west = row[x - 1] ^ 1u;
-      const unsigned north = above[x] ^ 1u, south = below[x] ^ 1u;
-      const unsigned corner = (above[x + 1] & east & north) | (above[x - 1] & west & north) |
-                              (below[x - 1] & west & south) | (below[x + 1] & east & south);
+      const unsigned free = row[c] ^ 1u, east = row[c + 1] ^ 1u, west = row[c - 1] ^ 1u;
+      const unsigned north = above[c] ^ 1u, south = below[c] ^ 1u;
+      const unsigned corner = (above[c + 1] & east & north) | (above[c - 1] & west & north) |
+                              (below[c - 1] & west & south) | (below[c + 1] & east & south);
       if (!free) {
         out[x].code = kBlockedCell;
       } else if (corner) {
@@ -59,12 +61,12 @@ SubgoalClearance::SubgoalClearance(const Grid& grid) : width_(grid.width()), hei
     return static_cast<std::uint16_t>((next + 1u) & (stops - 1u));
   };
   for (std::size_t y = 0; y < h; ++y) {
-    const std::uint8_t* row = stop.data() + (y + 1) * pw + 1;
+    const std::uint8_t* row = stop.data() + (y + 1) * pw;  // map cell x is row[x + 1]
     Clearances* out = clearances_.data() + y * w;
     out[w - 1].moves[0] = 0;  // E: the border
-    for (std::size_t x = w - 1; x-- > 0;) out[x].moves[0] = step(row[x + 1], out[x + 1].moves[0]);
+    for (std::size_t x = w - 1; x-- > 0;) out[x].moves[0] = step(row[x + 2], out[x + 1].moves[0]);
     out[0].moves[2] = 0;  // W
-    for (std::size_t x = 1; x < w; ++x) out[x].moves[2] = step(row[x - 1], out[x - 1].moves[2]);
+    for (std::size_t x = 1; x < w; ++x) out[x].moves[2] = step(row[x], out[x - 1].moves[2]);
   }
   for (std::size_t x = 0; x < w; ++x) clearances_[(h - 1) * w + x].moves[1] = 0;  // N
   for (std::size_t y = h - 1; y-- > 0;) {
