@@ -2,36 +2,52 @@ cmake_minimum_required(VERSION 3.25)
 project(sgrl VERSION 0.1.0 LANGUAGES C CXX)
 
 # Layers (see docs/architecture.md): runtime <- plugin, editor_tools <- samples, tests.
-option(SGRL_WERROR "Treat compiler warnings as errors" OFF)
-option(SGRL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
-option(SGRL_BUILD_TESTS "Build unit tests and benchmarks" ON)
-option(SGRL_BUILD_TOOLS "Build editor tools and the sgrl command-line tool" ON)
+#
+# Embedding: a game that pulls sgrl in with add_subdirectory (or FetchContent) gets the
+# runtime (sgrl::runtime) and the C plugin, and nothing else: no tools, tests, samples or
+# benchmarks (and so none of their dependencies), no global flags, no output folders.
+# Those belong to sgrl's own build, when it is the top-level project.
+option(SGRL_BUILD_TOOLS "Build editor tools, samples and the sgrl command-line tool" ${PROJECT_IS_TOP_LEVEL})
+option(SGRL_BUILD_TESTS "Build unit tests and benchmarks (needs SGRL_BUILD_TOOLS)" ${PROJECT_IS_TOP_LEVEL})
+option(SGRL_WERROR "Treat compiler warnings as errors in sgrl's own targets" OFF)
+option(SGRL_SANITIZE "Build sgrl's own targets with AddressSanitizer and UBSan" OFF)
 set(SGRL_SHARED_MAPS_DIR "${PROJECT_SOURCE_DIR}/../shared/maps" CACHE PATH
     "Folder with the shared benchmark maps (movingai/, ros/); tests fall back to tests/data if absent")
 
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+if(PROJECT_IS_TOP_LEVEL)
+  # sgrl's own build only: the C++ standard of its tools and tests (the runtime's targets
+  # state their own), a default build type, and one folder for its programs.
+  set(CMAKE_CXX_STANDARD 20)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  endif()
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+  set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
+  set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
 endif()
-set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
-set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
 
-# Warnings are set per target (sgrl_warnings) so they never leak into a consumer's build.
+# Compiler options of sgrl's own targets (warnings, optionally -Werror and sanitizers),
+# linked privately by each of them, so they never reach a consumer's targets. MSVC's
+# equivalents are written out; nothing here runs MSVC, so they are untested.
 add_library(sgrl_warnings INTERFACE)
-target_compile_options(sgrl_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SGRL_WERROR}>:-Werror>)
+if(MSVC)
+  target_compile_options(sgrl_warnings INTERFACE /W4 /permissive- $<$<BOOL:${SGRL_WERROR}>:/WX>)
+else()
+  target_compile_options(sgrl_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SGRL_WERROR}>:-Werror>)
+endif()
 if(SGRL_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  if(MSVC)
+    target_compile_options(sgrl_warnings INTERFACE /fsanitize=address)
+  else()
+    target_compile_options(sgrl_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                           -fno-sanitize-recover=undefined)
+    target_link_options(sgrl_warnings INTERFACE -fsanitize=address,undefined)
+  endif()
 endif()
 
 find_package(box2d 2.4 REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
 
 include(GNUInstallDirs)
@@ -42,6 +58,9 @@ if(SGRL_BUILD_TOOLS)
   add_subdirectory(samples)
 endif()
 if(SGRL_BUILD_TESTS)
+  if(NOT SGRL_BUILD_TOOLS)
+    message(FATAL_ERROR "SGRL_BUILD_TESTS needs SGRL_BUILD_TOOLS (the tests use the importers); turn both on")
+  endif()
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -1,5 +1,6 @@
 # Editor tools: importers, rendering, training and the `sgrl` command-line tool.
 # They depend on runtime/; the runtime never depends on them.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # LSTDQ solves (training only)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(ZLIB REQUIRED)
@@ -33,7 +34,7 @@ endfunction()
 
 sgrl_tool_part(import LIBS sgrl::runtime nlohmann_json::nlohmann_json ZLIB::ZLIB zstd::libzstd_shared tinyxml2::tinyxml2 sgrl_stb)
 sgrl_tool_part(render LIBS sgrl::runtime sgrl_stb)
-sgrl_tool_part(train LIBS sgrl::runtime nlohmann_json::nlohmann_json sgrl_tools_import sgrl_tools_render)
+sgrl_tool_part(train LIBS sgrl::runtime Eigen3::Eigen nlohmann_json::nlohmann_json sgrl_tools_import sgrl_tools_render)
 # Baking levels: needs SHA-256 (OpenSSL's libcrypto) and the bundled policies as data.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 sgrl_tool_part(bake LIBS sgrl::runtime nlohmann_json::nlohmann_json sgrl_tools_import sgrl_tools_train OpenSSL::Crypto)

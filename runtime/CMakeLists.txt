@@ -1,6 +1,6 @@
 # The runtime a game links. Each folder under src/ is one module, built as its own
 # static library so that modules stay independent; sgrl::runtime bundles them all.
-# Dependencies: Box2D, Eigen, zlib (CRC-32 of baked assets) and the standard library only
+# Dependencies: Box2D, zlib (CRC-32 of baked assets) and the standard library only
 # (never editor_tools/).
 
 set(SGRL_RUNTIME_MODULES "")
@@ -20,6 +20,10 @@ function(sgrl_runtime_module name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:sgrl_warnings>)
+  # The headers need C++20 (until they are made C++17-clean); the consumer learns it from
+  # the target. Position-independent so that the plugin's shared library can hold them.
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON)
   foreach(dep IN LISTS ARG_DEPS)
     if(TARGET sgrl_runtime_${dep})
       target_link_libraries(${target} PUBLIC sgrl_runtime_${dep})
@@ -37,7 +41,7 @@ sgrl_runtime_module(search DEPS grid)
 sgrl_runtime_module(subgoal DEPS grid distance search)
 sgrl_runtime_module(physics DEPS grid LIBS box2d::box2d)
 sgrl_runtime_module(robot DEPS grid physics)
-sgrl_runtime_module(policy DEPS robot LIBS Eigen3::Eigen)
+sgrl_runtime_module(policy DEPS robot)
 sgrl_runtime_module(asset DEPS grid distance subgoal policy LIBS ZLIB::ZLIB)
 
 add_library(sgrl_runtime INTERFACE)

@@ -44,7 +44,7 @@ sgrl_test_folder(asset LIBS sgrl::runtime sgrl_tools_bake sgrl_tools_train sgrl_
 
 # The plugin's C test, compiled by the C compiler only.
 add_executable(test_plugin_c "${PROJECT_SOURCE_DIR}/plugin/examples/c_smoke.c")
-target_link_libraries(test_plugin_c PRIVATE sgrl_plugin)
+target_link_libraries(test_plugin_c PRIVATE sgrl_plugin sgrl_warnings)  # sgrl_warnings: the sanitizers too
 set_target_properties(test_plugin_c PROPERTIES LINKER_LANGUAGE C)
 add_test(NAME plugin.c_smoke COMMAND test_plugin_c)
 
@@ -58,6 +58,17 @@ if(TARGET sgrl)
       -DMAPS_DIR=${SGRL_SHARED_MAPS_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_work/${name}
       -P "${script}")
   endforeach()
+endif()
+
+# Embedding: a small game builds against sgrl through add_subdirectory and through
+# find_package after an install (tests/embed/). Not under the sanitizers (it builds the
+# runtime again without them).
+if(TARGET sgrl AND NOT SGRL_SANITIZE)
+  add_test(NAME embed.game COMMAND ${CMAKE_COMMAND}
+    -DSGRL=$<TARGET_FILE:sgrl> -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embed_work -DCXX=${CMAKE_CXX_COMPILER}
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/embed/embed.cmake")
+  set_tests_properties(embed.game PROPERTIES TIMEOUT 900 LABELS embed)
 endif()
 
 # Benchmarks: tests/bench/<name>.cpp -> bench_<name>. A short smoke run per benchmark

@@ -1,0 +1,52 @@
+# A game pulls sgrl in with add_subdirectory, and again through find_package after an
+# install; both builds must succeed with none of the tools' or tests' dependencies
+# looked up, and the game must load a baked level and plan a path with the runtime alone.
+# Run by ctest with -DSGRL=<sgrl> -DSOURCE_DIR=<repo> -DBUILD_DIR=<sgrl's build> -DWORK_DIR=<scratch>
+# -DCXX=<compiler>.
+cmake_minimum_required(VERSION 3.25)
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (exit ${rc}):\n${out}\n${err}")
+  endif()
+  set(last_out "${out}" PARENT_SCOPE)
+endfunction()
+
+run("bake" "${SGRL}" bake "${SOURCE_DIR}/samples/office/office.tmj" -o "${WORK_DIR}/office.nav" --quiet)
+set(game "${SOURCE_DIR}/tests/embed/game")
+# Expect: the office's corners joined by a path of several subgoals.
+function(check_game_output out)
+  if(NOT out MATCHES "level 50 x 50, [0-9]+ subgoals; path found, [0-9]+ waypoints")
+    message(FATAL_ERROR "the embedding game printed:\n${out}")
+  endif()
+endfunction()
+
+# --- add_subdirectory ----------------------------------------------------------------------
+run("configure (add_subdirectory)" "${CMAKE_COMMAND}" -S "${game}" -B "${WORK_DIR}/sub" -DSGRL_SOURCE_DIR=${SOURCE_DIR}
+    -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=Release)
+file(READ "${WORK_DIR}/sub/CMakeCache.txt" cache)
+foreach(dependency GTest CLI11 nlohmann_json tinyxml2 zstd OpenSSL Eigen3 benchmark)
+  if(cache MATCHES "\n${dependency}_DIR:PATH=")
+    message(FATAL_ERROR "embedding sgrl looked up ${dependency}, a dependency of its tools or tests only")
+  endif()
+endforeach()
+if(NOT cache MATCHES "SGRL_BUILD_TOOLS:BOOL=OFF" OR NOT cache MATCHES "SGRL_BUILD_TESTS:BOOL=OFF")
+  message(FATAL_ERROR "tools and tests are not off by default when sgrl is embedded")
+endif()
+run("build (add_subdirectory)" "${CMAKE_COMMAND}" --build "${WORK_DIR}/sub" -j 2)
+if(EXISTS "${WORK_DIR}/sub/bin" OR EXISTS "${WORK_DIR}/sub/sgrl/bin")
+  message(FATAL_ERROR "embedding sgrl set output folders for the game's build")
+endif()
+run("game (add_subdirectory)" "${WORK_DIR}/sub/game" "${WORK_DIR}/office.nav")
+check_game_output("${last_out}")
+
+# --- install, then find_package --------------------------------------------------------------
+run("install" "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix")
+run("configure (find_package)" "${CMAKE_COMMAND}" -S "${game}" -B "${WORK_DIR}/pkg"
+    -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=Release)
+run("build (find_package)" "${CMAKE_COMMAND}" --build "${WORK_DIR}/pkg" -j 2)
+run("game (find_package)" "${WORK_DIR}/pkg/game" "${WORK_DIR}/office.nav")
+check_game_output("${last_out}")
