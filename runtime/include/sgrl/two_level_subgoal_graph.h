@@ -26,9 +26,9 @@
 // queries at once, each with its own TwoLevelQueryWorkspace.
 
 #include <cstdint>
-#include <span>
 #include <vector>
 
+#include "sgrl/detail/portability.h"
 #include "sgrl/grid.h"
 #include "sgrl/grid_path.h"
 #include "sgrl/result.h"
@@ -78,7 +78,7 @@ class TwoLevelQueryWorkspace {
   };
   /// Open-list key (detail::QuadKeyHeap): f's bits, h as float bits (ties toward
   /// larger g), node id; one unsigned 128-bit integer so that one compare orders two.
-  __extension__ typedef unsigned __int128 HeapKey;
+  using HeapKey = detail::UInt128;
   std::vector<NodeState> states_;
   std::vector<NodeParent> parents_;
   std::vector<HeapKey> heap_;  // storage of the search heap (its size lives in the search)

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "distance/parabola_envelope.h"
+#include "sgrl/detail/portability.h"
 
 namespace sgrl {
 
@@ -61,15 +62,15 @@ inline std::int16_t downwardValue(std::int16_t own, std::int16_t above) {
   return static_cast<std::int16_t>(own < above + 1 ? own : above + 1);
 }
 
-void upwardRow(const std::uint8_t* __restrict blocked, const std::int16_t* __restrict below,
-               std::int16_t* __restrict row, int width) {
+void upwardRow(const std::uint8_t* SGRL_RESTRICT blocked, const std::int16_t* SGRL_RESTRICT below,
+               std::int16_t* SGRL_RESTRICT row, int width) {
   int x = 0;
   for (; x + kChunk <= width; x += kChunk)
     for (int i = 0; i < kChunk; ++i) row[x + i] = upwardValue(blocked[x + i], below[x + i]);
   for (; x < width; ++x) row[x] = upwardValue(blocked[x], below[x]);
 }
 
-void downwardRow(const std::int16_t* __restrict above, std::int16_t* __restrict row, int width) {
+void downwardRow(const std::int16_t* SGRL_RESTRICT above, std::int16_t* SGRL_RESTRICT row, int width) {
   int x = 0;
   for (; x + kChunk <= width; x += kChunk)
     for (int i = 0; i < kChunk; ++i) row[x + i] = downwardValue(row[x + i], above[x + i]);

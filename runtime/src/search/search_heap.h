@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "sgrl/detail/portability.h"
+
 namespace sgrl::detail {
 
 template <class Entry>
@@ -43,7 +45,7 @@ class SearchHeap {
   }
 
   /// Removes and returns the least entry (precondition: !empty()).
-  [[gnu::always_inline]] Entry pop() {
+  SGRL_FORCE_INLINE Entry pop() {
     Entry* const heap = storage_.data();
     const Entry least = heap[0];
     const std::ptrdiff_t length = static_cast<std::ptrdiff_t>(--size_);
@@ -96,15 +98,15 @@ namespace sgrl::detail {
 /// key), so a level's four children are compared without bounds checks.
 class QuadKeyHeap {
  public:
-  __extension__ typedef unsigned __int128 Key;
-  static constexpr Key kSentinel = ~Key{0};
+  using Key = UInt128;  // sgrl/detail/portability.h
+  static constexpr Key kSentinel = ~Key{};
 
   /// Orders by f (>= 0, finite), then by tie (>= 0, finite; smaller first), then by node.
   static Key makeKey(double f, float tie, std::uint32_t node) {
     const std::uint64_t low = (std::uint64_t{std::bit_cast<std::uint32_t>(tie)} << 32) | node;
-    return (Key{std::bit_cast<std::uint64_t>(f)} << 64) | low;
+    return makeUInt128(std::bit_cast<std::uint64_t>(f), low);
   }
-  static std::uint32_t nodeOf(Key key) { return static_cast<std::uint32_t>(key); }
+  static std::uint32_t nodeOf(Key key) { return static_cast<std::uint32_t>(low64(key)); }
 
   explicit QuadKeyHeap(std::vector<Key>& storage) : storage_(storage) {
     if (storage_.size() < kSlack + 1) storage_.resize(64, kSentinel);
@@ -132,7 +134,7 @@ class QuadKeyHeap {
   }
 
   /// Removes and returns the least key (precondition: !empty()).
-  [[gnu::always_inline]] Key pop() {
+  SGRL_FORCE_INLINE Key pop() {
     Key* const heap = storage_.data();
     const Key least = heap[0];
     const std::size_t length = --size_;
@@ -142,7 +144,7 @@ class QuadKeyHeap {
     return least;
   }
   /// pop() then push(key) in one pass (precondition: !empty()).
-  [[gnu::always_inline]] Key replaceTop(Key key) {
+  SGRL_FORCE_INLINE Key replaceTop(Key key) {
     const Key least = storage_[0];
     refillRoot(key);
     return least;
@@ -150,7 +152,7 @@ class QuadKeyHeap {
 
  private:
   /// Fills the root's hole with key (key rises from the leaf the hole sinks to).
-  [[gnu::always_inline]] void refillRoot(Key key) {
+  SGRL_FORCE_INLINE void refillRoot(Key key) {
     Key* const heap = storage_.data();
     const std::size_t length = size_;
     std::size_t hole = 0;
@@ -176,7 +178,7 @@ class QuadKeyHeap {
   }
 
   /// yes (0 or 1) ? x : y, without a branch.
-  static Key select(std::size_t yes, Key x, Key y) { return y ^ ((x ^ y) & (Key{0} - yes)); }
+  static Key select(std::size_t yes, Key x, Key y) { return y ^ ((x ^ y) & maskOf(Key{}, yes)); }
   static constexpr std::size_t kSlack = 4;  // sentinel slots kept after the last entry
   std::vector<Key>& storage_;  // capacity only; keys [0, size_) form the heap
   std::size_t size_ = 0;

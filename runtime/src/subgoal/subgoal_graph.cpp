@@ -1,5 +1,7 @@
 #include "sgrl/subgoal_graph.h"
 
+#include "sgrl/detail/portability.h"
+
 #include <algorithm>
 #include <string>
 
@@ -83,7 +85,7 @@ PathStatus SubgoalGraph::findPath(Cell start, Cell goal, SubgoalQueryWorkspace& 
     if (!linked) return out.status = PathStatus::Unreachable;
   }
 
-  const auto relax = [&](std::uint32_t id, Cell cell, double g, std::uint32_t parent) __attribute__((always_inline)) {
+  const auto relax = [&](std::uint32_t id, Cell cell, double g, std::uint32_t parent) SGRL_LAMBDA_FORCE_INLINE {
     auto& node = nodes[id];
     if (node.openStamp == stamp && (node.closedStamp == stamp || g >= node.g)) return;
     node.g = g;
@@ -97,7 +99,7 @@ PathStatus SubgoalGraph::findPath(Cell start, Cell goal, SubgoalQueryWorkspace& 
   nodes[startId].openStamp = stamp;
   if (startId == n) {
     nodes[startId].closedStamp = stamp;
-    clearance_.forEachDirectHReachable(start, [&](std::uint32_t id, Cell cell) __attribute__((always_inline)) {
+    clearance_.forEachDirectHReachable(start, [&](std::uint32_t id, Cell cell) SGRL_LAMBDA_FORCE_INLINE {
       relax(id, cell, octileDistance(start, cell), startId);
     });
   } else {

@@ -106,7 +106,7 @@ void TwoLevelSubgoalGraph::linkGoal(Cell goal, std::uint32_t goalCode, TwoLevelQ
   }
   links.clear();
   const auto offer = [&](std::uint32_t id, double cost, std::uint32_t via, std::uint32_t viaEdge)
-                         __attribute__((always_inline)) {
+                         SGRL_LAMBDA_FORCE_INLINE {
     auto& state = states[id];
     if (state.stamp == stamp) {
       auto& link = links[goalSlotOf(state.info)];
@@ -125,7 +125,7 @@ void TwoLevelSubgoalGraph::linkGoal(Cell goal, std::uint32_t goalCode, TwoLevelQ
   if (goalCode < cells_.size()) {
     offer(goalCode, 0.0, kNone, kNone);
   } else {
-    clearance_.forEachDirectHReachable(goal, [&](std::uint32_t id, Cell cell) __attribute__((always_inline)) {
+    clearance_.forEachDirectHReachable(goal, [&](std::uint32_t id, Cell cell) SGRL_LAMBDA_FORCE_INLINE {
       offer(id, octileDistance(cell, goal), kNone, kNone);
     });
   }
@@ -186,14 +186,14 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
   using Key = detail::QuadKeyHeap::Key;
   constexpr Key kNoKey = detail::QuadKeyHeap::kSentinel;
   Key heldBack = kNoKey;
-  const auto queue = [&](Key key) __attribute__((always_inline)) {
+  const auto queue = [&](Key key) SGRL_LAMBDA_FORCE_INLINE {
     if (key < heldBack) std::swap(key, heldBack);
     if (key != kNoKey) heap.push(key);
   };
 
   // Records g as the node's new best and queues it (the caller checked it improves).
   const auto improve = [&](TwoLevelQueryWorkspace::NodeState& state, std::uint32_t id, Cell cell, double g,
-                           std::uint32_t parent, std::uint32_t edge) __attribute__((always_inline)) {
+                           std::uint32_t parent, std::uint32_t edge) SGRL_LAMBDA_FORCE_INLINE {
     state.g = g;
     parents[id] = {parent, edge};
     if (hasGoalLink(state.info)) [[unlikely]] {
@@ -208,11 +208,11 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
     const double h = octileDistance(cell, goal);
     const double f = g + h;
     if (!(f < bound)) return;
-    __builtin_prefetch(edges_.data() + state.firstEdge);  // what its expansion reads first
+    SGRL_PREFETCH_READ(edges_.data() + state.firstEdge);  // what its expansion reads first
     queue(detail::QuadKeyHeap::makeKey(f, static_cast<float>(h), id));
   };
   const auto relax = [&](std::uint32_t id, Cell cell, double g, std::uint32_t parent, std::uint32_t edge)
-                         __attribute__((always_inline)) {
+                         SGRL_LAMBDA_FORCE_INLINE {
     auto& state = states[id];
     if (state.stamp != stamp) {
       state.stamp = stamp;
@@ -233,7 +233,7 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
       state.g = 0.0;
       parents[startId] = {kNoNode, kNone};
       state.info |= kExpanded;
-      clearance_.forEachDirectHReachable(start, [&](std::uint32_t id, Cell cell) __attribute__((always_inline)) {
+      clearance_.forEachDirectHReachable(start, [&](std::uint32_t id, Cell cell) SGRL_LAMBDA_FORCE_INLINE {
         relax(id, cell, octileDistance(start, cell), startId, kNone);
       });
     } else {
@@ -269,11 +269,11 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
     // The neighbours' records are the cache misses of the search: ask for all at once,
     // and for those of the node likely expanded next, whose edges were asked for when
     // it was queued.
-    for (std::uint32_t e = first; e < globalEnd; ++e) __builtin_prefetch(&states[edges_[e].target], 1);
+    for (std::uint32_t e = first; e < globalEnd; ++e) SGRL_PREFETCH_WRITE(&states[edges_[e].target]);
     if (!heap.empty()) {
       const auto& next = states[detail::QuadKeyHeap::nodeOf(heap.top())];
       for (std::uint32_t e = next.firstEdge, end = next.globalEnd; e < end; ++e)
-        __builtin_prefetch(&states[edges_[e].target], 1);
+        SGRL_PREFETCH_WRITE(&states[edges_[e].target]);
     }
     const Cell here{node.x, node.y};
     // A local node is the start or one of its subgoals (or a goal subgoal entered from
