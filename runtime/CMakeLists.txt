@@ -20,10 +20,12 @@ function(sgrl_runtime_module name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:sgrl_warnings>)
-  # The headers need C++20 (until they are made C++17-clean); the consumer learns it from
-  # the target. Position-independent so that the plugin's shared library can hold them.
-  target_compile_features(${target} PUBLIC cxx_std_20)
-  set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON)
+  # The public headers are C++17 (tests/headers checks it), so that is all a consumer is
+  # asked for; the module's own sources are C++20. Position-independent so that the
+  # plugin's shared library can hold them.
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  set_target_properties(${target} PROPERTIES CXX_STANDARD 20 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF
+    POSITION_INDEPENDENT_CODE ON)
   foreach(dep IN LISTS ARG_DEPS)
     if(TARGET sgrl_runtime_${dep})
       target_link_libraries(${target} PUBLIC sgrl_runtime_${dep})

@@ -98,7 +98,7 @@ void Canvas::drawCircle(Vec2 centre, double radius, Color color, bool filled) {
   });
 }
 
-void Canvas::drawPolygon(std::span<const Vec2> vertices, Color color, bool filled) {
+void Canvas::drawPolygon(Span<const Vec2> vertices, Color color, bool filled) {
   if (vertices.empty() || !std::all_of(vertices.begin(), vertices.end(), finite)) return;
   if (!filled || vertices.size() < 3) {
     for (std::size_t i = 0; i < vertices.size(); ++i) drawSegment(vertices[i], vertices[(i + 1) % vertices.size()], color);

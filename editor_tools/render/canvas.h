@@ -39,7 +39,7 @@ class Canvas final : public DebugDraw {
   // DebugDraw, in world coordinates. Non-finite coordinates draw nothing.
   void drawSegment(Vec2 a, Vec2 b, Color color) override;
   void drawCircle(Vec2 centre, double radius, Color color, bool filled) override;
-  void drawPolygon(std::span<const Vec2> vertices, Color color, bool filled) override;
+  void drawPolygon(Span<const Vec2> vertices, Color color, bool filled) override;
 
   /// Raster fast path for whole-map layers. At one pixel per cell or more, every
   /// pixel whose centre lies in an in-bounds cell (x, y) of `grid` is blended with

@@ -24,11 +24,11 @@
 // allocation-free, safe from any number of threads.
 
 #include <cstddef>
-#include <span>
 #include <string>
 #include <vector>
 
 #include "sgrl/result.h"
+#include "sgrl/span.h"
 
 namespace sgrl {
 
@@ -51,7 +51,10 @@ struct InputNormalisation {
     const double x = raw / scale;
     return x < min ? min : (x > max ? max : x);
   }
-  friend bool operator==(const InputNormalisation&, const InputNormalisation&) = default;
+  friend bool operator==(const InputNormalisation& a, const InputNormalisation& b) {
+    return a.name == b.name && a.scale == b.scale && a.min == b.min && a.max == b.max;
+  }
+  friend bool operator!=(const InputNormalisation& a, const InputNormalisation& b) { return !(a == b); }
 };
 
 enum class BasisKind {
@@ -77,7 +80,10 @@ struct BasisSpec {
   int order = 1;                            ///< max total degree, 0..kMaxOrder
   std::vector<InputNormalisation> inputs;   ///< one per raw input, 1..kMaxInputs
   std::vector<ExtraFeature> extras;         ///< appended after the monomials, each at most once
-  friend bool operator==(const BasisSpec&, const BasisSpec&) = default;
+  friend bool operator==(const BasisSpec& a, const BasisSpec& b) {
+    return a.kind == b.kind && a.order == b.order && a.inputs == b.inputs && a.extras == b.extras;
+  }
+  friend bool operator!=(const BasisSpec& a, const BasisSpec& b) { return !(a == b); }
 };
 
 /// Number of monomials of total degree <= order in n variables: C(n + order, order).
@@ -100,18 +106,18 @@ class Basis {
   /// k: monomials plus extras.
   std::size_t stateFeatureCount() const { return parent_.size() + spec_.extras.size(); }
   /// Exponent tuple of monomial t (t < monomialTermCount()), length inputCount().
-  std::span<const int> exponents(std::size_t t) const;
+  Span<const int> exponents(std::size_t t) const;
 
   /// Normalises raw (length inputCount()) into out (same length).
-  void normalise(std::span<const double> raw, std::span<double> out) const;
+  void normalise(Span<const double> raw, Span<double> out) const;
   /// phi_s from normalised inputs x. out.size() must equal stateFeatureCount().
   /// previousAction: action_index value or kNone; only the extras read it.
-  void evaluateNormalised(std::span<const double> x, int previousAction, std::span<double> out) const;
+  void evaluateNormalised(Span<const double> x, int previousAction, Span<double> out) const;
   /// phi_s from raw inputs (normalise, then evaluateNormalised). No heap allocation.
-  void evaluate(std::span<const double> raw, int previousAction, std::span<double> out) const;
+  void evaluate(Span<const double> raw, int previousAction, Span<double> out) const;
   /// phi(s, a) in the block layout: out.size() == actionCount * k, a in [0, actionCount).
-  void evaluateStateAction(std::span<const double> raw, int previousAction, int action,
-                           int actionCount, std::span<double> out) const;
+  void evaluateStateAction(Span<const double> raw, int previousAction, int action,
+                           int actionCount, Span<double> out) const;
 
  private:
   BasisSpec spec_;

@@ -9,9 +9,9 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <span>
 
 #include "sgrl/grid.h"
+#include "sgrl/span.h"
 
 namespace sgrl {
 
@@ -21,7 +21,10 @@ struct Color {
   std::uint8_t g = 0;
   std::uint8_t b = 0;
   std::uint8_t a = 255;
-  friend bool operator==(const Color&, const Color&) = default;
+  friend constexpr bool operator==(const Color& c, const Color& d) {
+    return c.r == d.r && c.g == d.g && c.b == d.b && c.a == d.a;
+  }
+  friend constexpr bool operator!=(const Color& c, const Color& d) { return !(c == d); }
 
   /// The same colour with alpha replaced by `alpha` (0..255).
   constexpr Color withAlpha(std::uint8_t alpha) const { return {r, g, b, alpha}; }
@@ -43,7 +46,7 @@ class DebugDraw {
 
   /// A closed polygon through `vertices` (world units, either winding; simple
   /// polygons only when filled). Filled, or only its outline.
-  virtual void drawPolygon(std::span<const Vec2> vertices, Color color, bool filled) = 0;
+  virtual void drawPolygon(Span<const Vec2> vertices, Color color, bool filled) = 0;
 
  protected:
   DebugDraw() = default;
@@ -52,7 +55,7 @@ class DebugDraw {
 };
 
 /// An open polyline through `points` (world units): consecutive segments.
-inline void drawPolyline(DebugDraw& draw, std::span<const Vec2> points, Color color) {
+inline void drawPolyline(DebugDraw& draw, Span<const Vec2> points, Color color) {
   for (std::size_t i = 1; i < points.size(); ++i) draw.drawSegment(points[i - 1], points[i], color);
 }
 

@@ -19,14 +19,16 @@ namespace sgrl {
 struct Vec2 {
   double x = 0.0;
   double y = 0.0;
-  friend bool operator==(const Vec2&, const Vec2&) = default;
+  friend constexpr bool operator==(const Vec2& a, const Vec2& b) { return a.x == b.x && a.y == b.y; }
+  friend constexpr bool operator!=(const Vec2& a, const Vec2& b) { return !(a == b); }
 };
 
 /// Integer cell coordinates; (0, 0) is the bottom-left cell.
 struct Cell {
   int x = 0;
   int y = 0;
-  friend bool operator==(const Cell&, const Cell&) = default;
+  friend constexpr bool operator==(const Cell& a, const Cell& b) { return a.x == b.x && a.y == b.y; }
+  friend constexpr bool operator!=(const Cell& a, const Cell& b) { return !(a == b); }
 };
 
 /// Inclusive-exclusive cell rectangle [x0, x1) x [y0, y1).
@@ -77,7 +79,12 @@ class Grid {
   /// Width and height of the map in world units.
   Vec2 worldSize() const { return {width_ * cellSize_, height_ * cellSize_}; }
 
-  friend bool operator==(const Grid&, const Grid&) = default;
+  /// Member by member: sizes, cell size, origin, cells.
+  friend bool operator==(const Grid& a, const Grid& b) {
+    return a.width_ == b.width_ && a.height_ == b.height_ && a.cellSize_ == b.cellSize_ && a.origin_ == b.origin_ &&
+           a.blocked_ == b.blocked_;
+  }
+  friend bool operator!=(const Grid& a, const Grid& b) { return !(a == b); }
 
  private:
   int width_ = 0;

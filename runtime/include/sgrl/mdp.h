@@ -21,11 +21,10 @@
 // Everything here is allocation-free except the *BasisSpec() factories.
 
 #include <array>
-#include <numbers>
-#include <span>
 #include <string>
 
 #include "sgrl/basis.h"
+#include "sgrl/span.h"
 
 namespace sgrl {
 
@@ -53,7 +52,9 @@ struct SaSettings {
   double distanceNorm = 10.0;                            ///< d_norm, world units, > 0
   double goalTolerance = 1.5;                            ///< d_n: reward +goalReward when d_g < d_n; world units
   double goalReward = 10.0;                              ///< reward on reaching the goal
-  double behindThreshold = std::numbers::pi / 2.0;       ///< |a_g| above this: subgoal behind, reward -a~; radians
+  /// |a_g| above this: subgoal behind, reward -a~; radians. pi / 2, the digits written
+  /// out for C++17 consumers (equal to std::numbers::pi / 2, checked in mdp.cpp).
+  double behindThreshold = 3.141592653589793238462643383279502884 / 2.0;
 };
 
 /// Basis inputs (d~, a_g / pi) of the SA state; same normalisation as saBasisSpec().
@@ -97,7 +98,7 @@ struct OaSettings {
 };
 
 /// Basis inputs S_i / D_max (clamped to [0, 1]); readings.size() == 6.
-std::array<double, kOaInputCount> oaBasisInputs(std::span<const double> readings, const OaSettings& settings = {});
+std::array<double, kOaInputCount> oaBasisInputs(Span<const double> readings, const OaSettings& settings = {});
 /// Paper Table 2, conditions checked in order (S_min = min S_i; S_l1 <= S_l2 <= S_l3 the
 /// sorted left readings S1..S3, S_r1 <= S_r2 <= S_r3 the sorted right readings S4..S6):
 ///   1. S_min < D_ur                         -> collisionReward (-4)
@@ -109,11 +110,11 @@ std::array<double, kOaInputCount> oaBasisInputs(std::span<const double> readings
 /// Rows 3-5 apply only when S_min < D_sa (rows 1-2 failed). Rows 4-5 are taken
 /// literally: they may be positive when the second/third minima exceed D_sa.
 /// readings.size() == 6. No collision term: see oaReward.
-double oaComparativeReward(std::span<const double> readings, const OaSettings& settings = {});
+double oaComparativeReward(Span<const double> readings, const OaSettings& settings = {});
 /// Full OA reward of one transition: base reward (concise: collisionReward if collided
 /// else 0; comparative: collisionReward if collided else Table 2 on the readings of s')
 /// plus, if enabled, -penalty when previousAction != kNone and action != previousAction.
-double oaReward(std::span<const double> readings, bool collided, int action, int previousAction,
+double oaReward(Span<const double> readings, bool collided, int action, int previousAction,
                 const OaSettings& settings = {});
 /// Polynomial basis of order 3 on S1..S6 (84 terms), plus the two previous-action
 /// indicators when settings.previousActionFeatures (86 terms).
@@ -128,7 +129,7 @@ struct ArbitrationSettings {
 };
 
 /// Paper Fig. 5: OA when the smallest reading is below D_sa, else SA. readings.size() == 6.
-MdpKind chooseMdp(std::span<const double> readings, const ArbitrationSettings& settings = {});
+MdpKind chooseMdp(Span<const double> readings, const ArbitrationSettings& settings = {});
 /// Tolerance for the current subgoal: finalGoalTolerance for the last one, else subgoalTolerance.
 inline double subgoalToleranceFor(bool isFinalGoal, const ArbitrationSettings& settings = {}) {
   return isFinalGoal ? settings.finalGoalTolerance : settings.subgoalTolerance;

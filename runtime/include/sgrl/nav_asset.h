@@ -60,7 +60,8 @@ const char* navGraphKindName(NavGraphKind kind);
 struct NavTextField {
   std::string key;
   std::string value;
-  friend bool operator==(const NavTextField&, const NavTextField&) = default;
+  friend bool operator==(const NavTextField& a, const NavTextField& b) { return a.key == b.key && a.value == b.value; }
+  friend bool operator!=(const NavTextField& a, const NavTextField& b) { return !(a == b); }
 };
 
 /// A trained policy and how it was trained (the "training" object of its policy file).

@@ -48,12 +48,12 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <span>
 #include <variant>
 #include <vector>
 
 #include "sgrl/grid.h"
 #include "sgrl/result.h"
+#include "sgrl/span.h"
 
 class b2World;
 
@@ -65,7 +65,10 @@ struct BodyId {
   std::uint32_t generation = 0;  ///< bumped each time the slot is reused
   bool isNull() const { return index1 == 0; }
   explicit operator bool() const { return !isNull(); }
-  friend bool operator==(const BodyId&, const BodyId&) = default;
+  friend constexpr bool operator==(const BodyId& a, const BodyId& b) {
+    return a.index1 == b.index1 && a.generation == b.generation;
+  }
+  friend constexpr bool operator!=(const BodyId& a, const BodyId& b) { return !(a == b); }
 };
 
 /// Position (world units) and rotation (radians CCW) of a body's local frame.
@@ -175,8 +178,8 @@ class PhysicsScene {
   double rayDistance(Vec2 from, Vec2 direction, double maxDistance, BodyId ignore = {}) const;
   /// rayDistance for many unit directions from one origin: distances[i] for
   /// directions[i] (the spans must have equal sizes).
-  void castFan(Vec2 from, std::span<const Vec2> directions, double maxDistance, BodyId ignore,
-               std::span<double> distances,
+  void castFan(Vec2 from, Span<const Vec2> directions, double maxDistance, BodyId ignore,
+               Span<double> distances,
                FanCastMethod method = FanCastMethod::LocalCandidates) const;
   /// True when the open disk (centre, radius > 0) overlaps map geometry, the boundary,
   /// an obstacle or an agent other than `ignore`. Touching (distance == radius) is not

@@ -19,12 +19,12 @@
 // const and may run concurrently.
 
 #include <cstddef>
-#include <span>
 #include <vector>
 
 #include "sgrl/basis.h"
 #include "sgrl/mdp.h"
 #include "sgrl/result.h"
+#include "sgrl/span.h"
 
 namespace sgrl {
 
@@ -46,15 +46,15 @@ class Policy {
   int actionCount() const { return actionCount_; }
   std::size_t stateFeatureCount() const { return basis_.stateFeatureCount(); }
   /// All weights, action blocks back to back.
-  std::span<const double> weights() const { return weights_; }
+  Span<const double> weights() const { return weights_; }
   /// The weight block of one action (k entries).
-  std::span<const double> actionWeights(int action) const;
+  Span<const double> actionWeights(int action) const;
 
   /// argmax_a Q(raw, a), lowest index on ties. raw.size() must equal basis().inputCount()
   /// (returns 0 if it does not). Non-finite inputs give unspecified (but valid) actions.
-  int greedyAction(std::span<const double> raw, int previousAction = action_index::kNone) const;
+  int greedyAction(Span<const double> raw, int previousAction = action_index::kNone) const;
   /// Q(raw, a) for every action into out (out.size() == actionCount()).
-  void qValues(std::span<const double> raw, int previousAction, std::span<double> out) const;
+  void qValues(Span<const double> raw, int previousAction, Span<double> out) const;
 
  private:
   MdpKind mdp_ = MdpKind::SubgoalApproaching;

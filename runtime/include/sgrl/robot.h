@@ -39,7 +39,10 @@ struct RobotPose {
   double x = 0.0;      ///< world units
   double y = 0.0;      ///< world units
   double theta = 0.0;  ///< heading, radians CCW from +x; stepPose() keeps it in [-pi, pi]
-  friend bool operator==(const RobotPose&, const RobotPose&) = default;
+  friend constexpr bool operator==(const RobotPose& a, const RobotPose& b) {
+    return a.x == b.x && a.y == b.y && a.theta == b.theta;
+  }
+  friend constexpr bool operator!=(const RobotPose& a, const RobotPose& b) { return !(a == b); }
 };
 
 /// The discrete action set of both MDPs. The values are the action indices used by
@@ -60,7 +63,10 @@ std::string_view actionName(Action action);
 struct WheelSpeeds {
   double left = 0.0;
   double right = 0.0;
-  friend bool operator==(const WheelSpeeds&, const WheelSpeeds&) = default;
+  friend constexpr bool operator==(const WheelSpeeds& a, const WheelSpeeds& b) {
+    return a.left == b.left && a.right == b.right;
+  }
+  friend constexpr bool operator!=(const WheelSpeeds& a, const WheelSpeeds& b) { return !(a == b); }
 };
 
 /// The wheel speeds of an action (SPEC.md section 5): forward (0.5, 0.5),

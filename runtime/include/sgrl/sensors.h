@@ -28,12 +28,12 @@
 //     double leftFront = s[2];                          // S3, cone [30, 0] degrees
 
 #include <array>
-#include <span>
 #include <vector>
 
 #include "sgrl/physics_scene.h"
 #include "sgrl/result.h"
 #include "sgrl/robot.h"
+#include "sgrl/span.h"
 
 namespace sgrl {
 
@@ -66,7 +66,7 @@ class RangeSensors {
 
   const SensorSettings& settings() const { return settings_; }
   /// The distinct rays' angles in the robot frame (radians, from +pi/2 down to -pi/2).
-  std::span<const double> rayAngles() const { return rayAngles_; }
+  Span<const double> rayAngles() const { return rayAngles_; }
   /// Index into rayAngles() of sensor's first (leftmost) ray; its rays are
   /// [firstRay(sensor), firstRay(sensor) + raysPerSensor).
   int firstRay(int sensor) const { return sensor * raysStride_; }
@@ -76,7 +76,7 @@ class RangeSensors {
                       FanCastMethod method = FanCastMethod::LocalCandidates) const;
   /// The distance along every ray of rayAngles() (same rules); rayDistances must hold
   /// rayAngles().size() values.
-  void readRays(const PhysicsScene& scene, const RobotPose& pose, BodyId self, std::span<double> rayDistances,
+  void readRays(const PhysicsScene& scene, const RobotPose& pose, BodyId self, Span<double> rayDistances,
                 FanCastMethod method = FanCastMethod::LocalCandidates) const;
 
  private:

@@ -13,12 +13,12 @@
 // const query functions at once, each with its own SubgoalQueryWorkspace.
 
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include "sgrl/grid.h"
 #include "sgrl/grid_path.h"
 #include "sgrl/result.h"
+#include "sgrl/span.h"
 #include "sgrl/subgoal_clearance.h"
 
 namespace sgrl {
@@ -67,8 +67,8 @@ class SubgoalGraph {
   /// Undirected edges.
   std::size_t edgeCount() const { return neighbours_.size() / 2; }
   Cell subgoal(std::uint32_t id) const { return clearance_.subgoals()[id]; }
-  std::span<const std::uint32_t> neighbours(std::uint32_t id) const {
-    return {neighbours_.data() + offsets_[id], neighbours_.data() + offsets_[id + 1]};
+  Span<const std::uint32_t> neighbours(std::uint32_t id) const {
+    return {neighbours_.data() + offsets_[id], offsets_[id + 1] - offsets_[id]};
   }
   /// Bytes held by the graph, the clearances and the grid copy.
   std::size_t memoryBytes() const;

@@ -152,7 +152,7 @@ class CandidateCollector final : public b2QueryCallback {
     }
   }
   bool overflow() const { return overflow_; }
-  std::span<const Candidate> candidates() const { return {candidates_, static_cast<std::size_t>(count_)}; }
+  Span<const Candidate> candidates() const { return {candidates_, static_cast<std::size_t>(count_)}; }
 
  private:
   const b2Body* ignore_;
@@ -355,13 +355,13 @@ std::optional<RayHit> PhysicsScene::rayCast(Vec2 from, Vec2 to, BodyId ignore) c
 
 double PhysicsScene::rayDistance(Vec2 from, Vec2 direction, double maxDistance, BodyId ignore) const {
   double distance = maxDistance;
-  castFan(from, std::span<const Vec2>(&direction, 1), maxDistance, ignore, std::span<double>(&distance, 1),
+  castFan(from, Span<const Vec2>(&direction, 1), maxDistance, ignore, Span<double>(&distance, 1),
           FanCastMethod::PerRayTree);
   return distance;
 }
 
-void PhysicsScene::castFan(Vec2 from, std::span<const Vec2> directions, double maxDistance, BodyId ignore,
-                           std::span<double> distances, FanCastMethod method) const {
+void PhysicsScene::castFan(Vec2 from, Span<const Vec2> directions, double maxDistance, BodyId ignore,
+                           Span<double> distances, FanCastMethod method) const {
   assert(directions.size() == distances.size());
   assert(maxDistance > 0.0);
   const b2Body* ignoredBody = impl_->bodyToIgnore(ignore);

@@ -136,17 +136,17 @@ Result<Basis> Basis::create(BasisSpec spec) {
   return basis;
 }
 
-std::span<const int> Basis::exponents(std::size_t t) const {
+Span<const int> Basis::exponents(std::size_t t) const {
   assert(t < monomialTermCount());
-  return std::span<const int>(exponents_).subspan(t * inputCount(), inputCount());
+  return Span<const int>(exponents_).subspan(t * inputCount(), inputCount());
 }
 
-void Basis::normalise(std::span<const double> raw, std::span<double> out) const {
+void Basis::normalise(Span<const double> raw, Span<double> out) const {
   assert(raw.size() == inputCount() && out.size() == inputCount());
   for (std::size_t i = 0; i < spec_.inputs.size(); ++i) out[i] = spec_.inputs[i].apply(raw[i]);
 }
 
-void Basis::evaluateNormalised(std::span<const double> x, int previousAction, std::span<double> out) const {
+void Basis::evaluateNormalised(Span<const double> x, int previousAction, Span<double> out) const {
   assert(x.size() == inputCount() && out.size() == stateFeatureCount());
   const std::size_t terms = parent_.size();
   if (terms == 0) return;
@@ -161,15 +161,15 @@ void Basis::evaluateNormalised(std::span<const double> x, int previousAction, st
   }
 }
 
-void Basis::evaluate(std::span<const double> raw, int previousAction, std::span<double> out) const {
+void Basis::evaluate(Span<const double> raw, int previousAction, Span<double> out) const {
   std::array<double, kMaxInputs> x;
-  const std::span<double> normalised(x.data(), inputCount());
+  const Span<double> normalised(x.data(), inputCount());
   normalise(raw, normalised);
   evaluateNormalised(normalised, previousAction, out);
 }
 
-void Basis::evaluateStateAction(std::span<const double> raw, int previousAction, int action,
-                                int actionCount, std::span<double> out) const {
+void Basis::evaluateStateAction(Span<const double> raw, int previousAction, int action,
+                                int actionCount, Span<double> out) const {
   const std::size_t k = stateFeatureCount();
   assert(action >= 0 && action < actionCount && out.size() == k * static_cast<std::size_t>(actionCount));
   std::fill(out.begin(), out.end(), 0.0);

@@ -3,11 +3,15 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <numbers>
 
 namespace sgrl {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// The header spells pi out for C++17 consumers; it must be the same double.
+static_assert(SaSettings{}.behindThreshold == std::numbers::pi / 2.0);
+static_assert(3.141592653589793238462643383279502884 == std::numbers::pi);
 
 InputNormalisation saDistanceInput(const SaSettings& s) { return {"distance_to_goal", s.distanceNorm, 0.0, 1.0}; }
 InputNormalisation saAngleInput() { return {"angle_to_goal", kPi, -1.0, 1.0}; }
@@ -15,7 +19,7 @@ InputNormalisation saAngleInput() { return {"angle_to_goal", kPi, -1.0, 1.0}; }
 InputNormalisation oaReadingInput(const OaSettings& s) { return {{}, s.maxRange, 0.0, 1.0}; }
 
 // The three readings of one side, ascending.
-std::array<double, 3> sortedSide(std::span<const double> readings, std::size_t first) {
+std::array<double, 3> sortedSide(Span<const double> readings, std::size_t first) {
   std::array<double, 3> side{readings[first], readings[first + 1], readings[first + 2]};
   std::sort(side.begin(), side.end());
   return side;
@@ -88,7 +92,7 @@ OaSettings OaSettings::paper(OaRewardKind reward) {
   return s;
 }
 
-std::array<double, kOaInputCount> oaBasisInputs(std::span<const double> readings, const OaSettings& settings) {
+std::array<double, kOaInputCount> oaBasisInputs(Span<const double> readings, const OaSettings& settings) {
   assert(readings.size() == kOaInputCount);
   const InputNormalisation input = oaReadingInput(settings);
   std::array<double, kOaInputCount> x{};
@@ -96,7 +100,7 @@ std::array<double, kOaInputCount> oaBasisInputs(std::span<const double> readings
   return x;
 }
 
-double oaComparativeReward(std::span<const double> readings, const OaSettings& settings) {
+double oaComparativeReward(Span<const double> readings, const OaSettings& settings) {
   assert(readings.size() == kOaInputCount);
   const std::array<double, 3> left = sortedSide(readings, 0);
   const std::array<double, 3> right = sortedSide(readings, 3);
@@ -113,7 +117,7 @@ double oaComparativeReward(std::span<const double> readings, const OaSettings& s
   return -settings.comparativeScale * (settings.safeDistance - std::min(left[rank], right[rank]));
 }
 
-double oaReward(std::span<const double> readings, bool collided, int action, int previousAction,
+double oaReward(Span<const double> readings, bool collided, int action, int previousAction,
                 const OaSettings& settings) {
   double reward = 0.0;
   if (collided) {
@@ -141,7 +145,7 @@ BasisSpec oaBasisSpec(const OaSettings& settings, int order) {
   return spec;
 }
 
-MdpKind chooseMdp(std::span<const double> readings, const ArbitrationSettings& settings) {
+MdpKind chooseMdp(Span<const double> readings, const ArbitrationSettings& settings) {
   assert(readings.size() == kOaInputCount);
   const double sMin = *std::min_element(readings.begin(), readings.end());
   return sMin < settings.safeDistance ? MdpKind::ObstacleAvoiding : MdpKind::SubgoalApproaching;

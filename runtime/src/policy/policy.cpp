@@ -45,13 +45,13 @@ Result<Policy> Policy::create(MdpKind mdp, BasisSpec spec, int actionCount, std:
   return policy;
 }
 
-std::span<const double> Policy::actionWeights(int action) const {
+Span<const double> Policy::actionWeights(int action) const {
   assert(action >= 0 && action < actionCount_);
   const std::size_t k = stateFeatureCount();
-  return std::span<const double>(weights_).subspan(static_cast<std::size_t>(action) * k, k);
+  return Span<const double>(weights_).subspan(static_cast<std::size_t>(action) * k, k);
 }
 
-void Policy::qValues(std::span<const double> raw, int previousAction, std::span<double> out) const {
+void Policy::qValues(Span<const double> raw, int previousAction, Span<double> out) const {
   assert(out.size() == static_cast<std::size_t>(actionCount_));
   const std::size_t k = stateFeatureCount();
   if (raw.size() != basis_.inputCount()) {
@@ -59,16 +59,16 @@ void Policy::qValues(std::span<const double> raw, int previousAction, std::span<
     return;
   }
   std::array<double, Basis::kMaxStateFeatures> phi;
-  basis_.evaluate(raw, previousAction, std::span<double>(phi.data(), k));
+  basis_.evaluate(raw, previousAction, Span<double>(phi.data(), k));
   for (int a = 0; a < actionCount_; ++a) {
     out[static_cast<std::size_t>(a)] = dot(weights_.data() + static_cast<std::size_t>(a) * k, phi.data(), k);
   }
 }
 
-int Policy::greedyAction(std::span<const double> raw, int previousAction) const {
+int Policy::greedyAction(Span<const double> raw, int previousAction) const {
   if (actionCount_ == 0 || raw.size() != basis_.inputCount()) return 0;
   std::array<double, kMaxActions> q;
-  qValues(raw, previousAction, std::span<double>(q.data(), static_cast<std::size_t>(actionCount_)));
+  qValues(raw, previousAction, Span<double>(q.data(), static_cast<std::size_t>(actionCount_)));
   int best = 0;
   for (int a = 1; a < actionCount_; ++a) {
     if (q[static_cast<std::size_t>(a)] > q[static_cast<std::size_t>(best)]) best = a;  // strict: ties keep the lower index

@@ -54,7 +54,7 @@ RangeSensors::RangeSensors(const SensorSettings& settings) : settings_(settings)
 }
 
 void RangeSensors::readRays(const PhysicsScene& scene, const RobotPose& pose, BodyId self,
-                            std::span<double> rayDistances, FanCastMethod method) const {
+                            Span<double> rayDistances, FanCastMethod method) const {
   assert(rayDistances.size() == rayDirections_.size());
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   std::array<Vec2, kMaxRays> world;
@@ -62,14 +62,14 @@ void RangeSensors::readRays(const PhysicsScene& scene, const RobotPose& pose, Bo
     const Vec2 d = rayDirections_[k];
     world[k] = {c * d.x - s * d.y, s * d.x + c * d.y};
   }
-  scene.castFan({pose.x, pose.y}, std::span<const Vec2>(world.data(), rayDirections_.size()), settings_.range,
+  scene.castFan({pose.x, pose.y}, Span<const Vec2>(world.data(), rayDirections_.size()), settings_.range,
                 self, rayDistances, method);
 }
 
 SensorReadings RangeSensors::read(const PhysicsScene& scene, const RobotPose& pose, BodyId self,
                                   FanCastMethod method) const {
   std::array<double, kMaxRays> distances;
-  const std::span<double> rays(distances.data(), rayDirections_.size());
+  const Span<double> rays(distances.data(), rayDirections_.size());
   readRays(scene, pose, self, rays, method);
   SensorReadings readings;
   for (int i = 0; i < kSensorCount; ++i) {
