@@ -2,11 +2,12 @@
 # on a fresh Debian machine: install missing packages, configure, build, run.
 BUILD_DIR    ?= build
 SANITIZE_DIR ?= build-sanitize
+CLANG_DIR    ?= build-clang
 JOBS         ?= $(shell nproc)
 WERROR       ?= ON
 CMAKE_FLAGS  ?=
 
-.PHONY: all deps configure build demo test test-sanitize bench clean
+.PHONY: all deps configure build demo test test-sanitize test-clang bench clean
 
 all: build
 
@@ -33,8 +34,14 @@ test-sanitize: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS) -LE bench
 
+# The second compiler: the whole suite built with clang (warnings as errors), in $(CLANG_DIR).
+test-clang: deps
+	CC=clang CXX=clang++ cmake -S . -B $(CLANG_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSGRL_WERROR=$(WERROR) $(CMAKE_FLAGS)
+	cmake --build $(CLANG_DIR) -j $(JOBS)
+	ctest --test-dir $(CLANG_DIR) --output-on-failure -j $(JOBS) -LE "bench|embed"
+
 bench: build
 	@for b in $(BUILD_DIR)/bin/bench_*; do echo "== $$b"; $$b; done
 
 clean:
-	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(CLANG_DIR)

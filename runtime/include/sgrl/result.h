@@ -9,8 +9,33 @@
 
 namespace sgrl {
 
+/// What kind of failure an Error reports, for callers (and the C plugin) that branch on it
+/// without parsing text. Stable numbers: they cross the C ABI.
+enum class ErrorCode : int {
+  BadArgument = 1,  ///< a parameter or setting is outside its documented limits
+  Io = 2,           ///< a file could not be opened, read or written
+  BadAsset = 3,     ///< an asset's bytes are damaged, truncated, inconsistent or of another version
+  StaleHandle = 4,  ///< a handle of a removed object or of another world
+  OutOfMemory = 5,  ///< an allocation failed
+  Internal = 6,     ///< a bug in sgrl; please report it with the message
+};
+
+/// "bad argument", "i/o", "bad asset", "stale handle", "out of memory", "internal".
+inline const char* errorCodeName(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::BadArgument: return "bad argument";
+    case ErrorCode::Io: return "i/o";
+    case ErrorCode::BadAsset: return "bad asset";
+    case ErrorCode::StaleHandle: return "stale handle";
+    case ErrorCode::OutOfMemory: return "out of memory";
+    case ErrorCode::Internal: return "internal";
+  }
+  return "unknown";
+}
+
 struct Error {
-  std::string message;  ///< One line: what failed, where (file/field), and the fix.
+  std::string message;                     ///< One line: what failed, where (file/field), and the fix.
+  ErrorCode code = ErrorCode::BadArgument;  ///< the kind of failure
 };
 
 template <class T>
@@ -32,6 +57,7 @@ class [[nodiscard]] Result {
 
   const Error& error() const { assert(!ok()); return std::get<1>(state_); }
   const std::string& message() const { return error().message; }
+  ErrorCode code() const { return error().code; }
 
  private:
   std::variant<T, Error> state_;
@@ -47,6 +73,7 @@ class [[nodiscard]] Status {
   explicit operator bool() const { return ok(); }
   const std::string& message() const { return error_.message; }
   const Error& error() const { return error_; }
+  ErrorCode code() const { return error_.code; }
 
  private:
   Error error_;

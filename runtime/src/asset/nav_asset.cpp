@@ -203,19 +203,24 @@ class NavAssetReader {
       for (const char* type : kKnown) known = known || section.info.type == type;
       if (!known && section.info.critical)
         return Error{source + ": critical section " + section.info.type +
-                     " is unknown to this runtime (format version " + std::to_string(NavAsset::kFormatVersion) +
-                     "); update the runtime or bake the level with this sgrl's tools"};
+                         " is unknown to this runtime (format version " + std::to_string(NavAsset::kFormatVersion) +
+                         "); update the runtime or bake the level with this sgrl's tools",
+                     ErrorCode::BadAsset};
       asset.sections_.push_back(section.info);
       asset.sections_.back().known = known;
     }
     for (const char* required : {"GRID", "DIST", "ALRT", "SAPL", "OAPL"})
       if (!find(required))
-        return Error{source + ": the required section " + std::string(required) + " is missing; bake the level again with sgrl bake"};
+        return Error{source + ": the required section " + std::string(required) +
+                         " is missing; bake the level again with sgrl bake",
+                     ErrorCode::BadAsset};
     const asset::ParsedSection* simple = find("SSGR");
     const asset::ParsedSection* twoLevel = find("TLSG");
     const asset::ParsedSection* hierarchy = find("SGHI");
     if ((simple != nullptr) == (twoLevel != nullptr) || (hierarchy && !twoLevel))
-      return Error{source + ": the asset must hold one graph: section SSGR, TLSG, or TLSG with SGHI; bake the level again with sgrl bake"};
+      return Error{source + ": the asset must hold one graph: section SSGR, TLSG, or TLSG with SGHI; bake the level again "
+                           "with sgrl bake",
+                   ErrorCode::BadAsset};
 
     // Sections in dependency order; every decoder checks its fields against the ones before.
     const auto readerFor = [&](const asset::ParsedSection& section) {
@@ -223,7 +228,7 @@ class NavAssetReader {
                                source + ": section " + section.info.type);
     };
     const auto damaged = [](const asset::ByteReader& reader) {
-      return Error{reader.error() + "; bake the level again with sgrl bake"};
+      return Error{reader.error() + "; bake the level again with sgrl bake", ErrorCode::BadAsset};
     };
     {
       auto in = readerFor(*find("GRID"));
@@ -273,7 +278,7 @@ class NavAssetReader {
 };
 
 Result<NavAsset> NavAsset::load(const std::uint8_t* data, std::size_t size, const std::string& source) {
-  if (data == nullptr && size != 0) return Error{source + ": no bytes were given (data is null)"};
+  if (data == nullptr && size != 0) return Error{source + ": no bytes were given (data is null)", ErrorCode::BadArgument};
   static constexpr std::uint8_t kEmpty = 0;
   return NavAssetReader::read(data ? data : &kEmpty, size, source);
 }
@@ -282,17 +287,19 @@ Result<NavAsset> NavAsset::loadFile(const std::string& path) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(status))
-    return Error{"cannot open the level asset '" + path + "' (it does not exist; check the path)"};
+    return Error{"cannot open the level asset '" + path + "' (it does not exist; check the path)", ErrorCode::Io};
   if (!std::filesystem::is_regular_file(status))
-    return Error{"cannot read the level asset '" + path + "': it is not a regular file (a folder?); give the .nav file"};
+    return Error{"cannot read the level asset '" + path + "': it is not a regular file (a folder?); give the .nav file",
+                 ErrorCode::Io};
   std::ifstream file(path, std::ios::binary | std::ios::ate);
-  if (!file) return Error{"cannot open the level asset '" + path + "' (check the path and its read permission)"};
+  if (!file) return Error{"cannot open the level asset '" + path + "' (check the path and its read permission)", ErrorCode::Io};
   const std::streamoff end = file.tellg();
-  if (end < 0) return Error{"cannot read the level asset '" + path + "' (is it a regular file?)"};
+  if (end < 0) return Error{"cannot read the level asset '" + path + "' (is it a regular file?)", ErrorCode::Io};
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(end));
   file.seekg(0);
   if (!bytes.empty() && !file.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
-    return Error{"cannot read the level asset '" + path + "' (read failed after " + std::to_string(file.gcount()) + " bytes)"};
+    return Error{"cannot read the level asset '" + path + "' (read failed after " + std::to_string(file.gcount()) + " bytes)",
+                 ErrorCode::Io};
   return load(bytes.data(), bytes.size(), path);
 }
 

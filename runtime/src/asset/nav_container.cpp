@@ -86,7 +86,7 @@ std::vector<std::uint8_t> assembleFile(const std::vector<SectionBytes>& sections
 }
 
 Result<ParsedContainer> parseContainer(const std::uint8_t* data, std::size_t size, const std::string& source) {
-  const auto error = [&](const std::string& what) { return Error{source + ": " + what}; };
+  const auto error = [&](const std::string& what) { return Error{source + ": " + what, ErrorCode::BadAsset}; };
   if (size < kHeaderSize) {
     if (size >= 4 && std::memcmp(data, kMagic, 4) != 0)
       return error("not a .nav asset (it does not start with the .nav magic bytes); bake one with sgrl bake");
