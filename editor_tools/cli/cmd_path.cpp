@@ -1,5 +1,5 @@
 // `sgrl path <map|level.nav> --from X,Y --to X,Y [--json]`: one Simple Subgoal Graph query in
-// world coordinates (SPEC 1), with the statistics of everything it used: distance map,
+// world coordinates (conventions 1), with the statistics of everything it used: distance map,
 // alert areas, graph construction, H-time and the refined path.
 #include <nlohmann/json.hpp>
 
@@ -120,7 +120,7 @@ int answer(const PathOptions& options, const MapSource& source, const Grid& plan
   const Cell startCell = grid.worldToCell(from), goalCell = grid.worldToCell(to);
   GridPath path;
   graph.findPath(startCell, goalCell, path);  // warm-up
-  // H-time: median of repeated queries on the warm workspace (SPEC 4: connect + search).
+  // H-time: median of repeated queries on the warm workspace (conventions 4.6: connect + search).
   std::vector<double> times;
   const auto budgetStart = std::chrono::steady_clock::now();
   while (times.size() < 101 && (times.size() < 5 || millisecondsSince(budgetStart) < 200.0)) {
@@ -244,7 +244,7 @@ int run(const PathOptions& options) {
     return answer(options, *source, asset.planningGrid(), *from, *to, graph, report);
   }
 
-  // Planning grid: obstacles plus alert cells (SPEC 3), or the raw map with --no-alert.
+  // Planning grid: obstacles plus alert cells (conventions 3), or the raw map with --no-alert.
   Grid planning = grid;
   if (!options.noAlert) {
     if (Status size = checkDistanceMapSize(grid); !size) return badInput(size.message());

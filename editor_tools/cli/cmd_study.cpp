@@ -1,5 +1,5 @@
 // `sgrl study --trainings N --map office|random --reward concise|comparative [--penalty]
-//  [--json] [--jobs J]`: the OA training study of paper 4.2 (Tables 6-8, SPEC 9).
+//  [--json] [--jobs J]`: the OA training study of paper 4.2 (Tables 6-8, conventions 9.2).
 // docs/training-study.md.
 #include <nlohmann/json.hpp>
 
@@ -169,7 +169,7 @@ int run(const StudyCommandOptions& options) {
 }
 
 const CommandRegistration reg{
-    "study", "OA training study on the test course: success and switching ratios (paper Tables 6-8, SPEC 9)",
+    "study", "OA training study on the test course: success and switching ratios (paper Tables 6-8, conventions 9.2)",
     [](CLI::App& sub) -> CommandRun {
       auto options = std::make_shared<StudyCommandOptions>();
       sub.add_option("--trainings", options->trainings, "Independent OA trainings, seeds 0..N-1")

@@ -1,5 +1,5 @@
 // `sgrl train --mdp sa|oa --map office|random|<file> --reward concise|comparative
-//  [--penalty] --samples N --seed S -o policy.json`: one LSPI training (SPEC 8),
+//  [--penalty] --samples N --seed S -o policy.json`: one LSPI training (conventions 8),
 // written as a versioned JSON policy. docs/training-study.md.
 #include <nlohmann/json.hpp>
 
@@ -149,7 +149,7 @@ int run(const TrainCommandOptions& options) {
 }
 
 const CommandRegistration reg{
-    "train", "Train an SA or OA policy with LSPI on random-policy samples (paper 3.4, SPEC 8)",
+    "train", "Train an SA or OA policy with LSPI on random-policy samples (paper 3.4, conventions 8)",
     [](CLI::App& sub) -> CommandRun {
       auto options = std::make_shared<TrainCommandOptions>();
       tools::addTrainingOptions(sub, options->training, true);

@@ -1,12 +1,12 @@
 #pragma once
 // MovingAI scenario files (.map.scen): one start/goal query per line with its optimal
-// length under SPEC 2. See /work/shared/maps/README.md for the three printings met.
+// length under conventions 2. See /work/shared/maps/README.md for the three printings met.
 //
 //   version 1            (or "version 1.0")
 //   bucket  map  width  height  startX  startY  goalX  goalY  optimalLength
 //
 // Fields are separated by tabs or spaces; CRLF line endings are accepted. Coordinates
-// are (column, row from the TOP); convert with scenToGridCell (SPEC 1).
+// are (column, row from the TOP); convert with scenToGridCell (conventions 1).
 
 #include <string>
 #include <string_view>
@@ -48,7 +48,7 @@ Result<ScenFile> loadScen(const std::string& path);
 /// map's size; the error names the scen file, the line and what differed.
 Status checkScenMatchesMap(const ScenFile& scen, const std::string& mapPath, int mapWidth, int mapHeight);
 
-/// SPEC 1: a .scen cell (column, row from the top) to a grid cell (row 0 at the
+/// conventions 1: a .scen cell (column, row from the top) to a grid cell (row 0 at the
 /// bottom): y' = height - 1 - y. The map is the same both ways round, so
 /// gridToScenCell is the same formula.
 inline Cell scenToGridCell(Cell scenCell, int mapHeight) { return {scenCell.x, mapHeight - 1 - scenCell.y}; }

@@ -1,5 +1,5 @@
 #pragma once
-// The test course of the OA study (paper 4.2, Figure 8; SPEC.md section 9).
+// The test course of the OA study (paper 4.2, Figure 8; docs/conventions.md section 9.2).
 //
 // The 50 x 50 simplified office (samples/office/office.tmj). The robot starts in the
 // north-east open-plan office and must cross a finish line drawn across the south-east

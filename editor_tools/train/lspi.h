@@ -1,6 +1,6 @@
 #pragma once
 // Least-Squares Policy Iteration (paper Algorithm 2; Lagoudakis and Parr 2003;
-// SPEC.md section 8) on a fixed SampleSet (lstdq.h).
+// docs/conventions.md section 8) on a fixed SampleSet (lstdq.h).
 //
 //   w <- initialWeights (zeros by default: every action ties)
 //   repeat (iteration = one LSTDQ solve, at most maxIterations):
@@ -18,7 +18,7 @@
 // weight change and whether it converged (change < epsilon) or hit maxIterations.
 // Defaults: gamma 0.9, epsilon 1e-4, 20 iterations. The ridge has no universal
 // default: navigation uses navigationRidge(N) = 1.7e-3 x N, the chain walk <= 1e-6
-// (SPEC 8 explains why).
+// (conventions 8.3 explains why).
 //
 // Cost: one O(N k^2) pass over the samples at the start, then per iteration O(N k K)
 // for the greedy actions plus O(changed k^2) for the regrouped samples and one dense
@@ -35,7 +35,7 @@
 
 namespace sgrl::tools {
 
-/// SPEC 8 navigation ridge: 1.7e-3 x sampleCount (about 100 for 60,000 samples).
+/// Navigation ridge (conventions 8.3): 1.7e-3 x sampleCount (about 100 for 60,000 samples).
 inline double navigationRidge(std::size_t sampleCount) { return 1.7e-3 * static_cast<double>(sampleCount); }
 
 /// The policy the first iteration evaluates when LSPI starts from zero weights (the

@@ -1,5 +1,5 @@
 #pragma once
-// Samples and LSTDQ (Lagoudakis and Parr 2003; paper 3.4, eq. 3-5; SPEC.md section 8).
+// Samples and LSTDQ (Lagoudakis and Parr 2003; paper 3.4, eq. 3-5; docs/conventions.md section 8).
 //
 // A SampleSet stores transitions (s, a, r, s', terminal) as two N x k feature
 // matrices (phi_s of s and of s', k state features, basis of sgrl/basis.h), the

@@ -1,5 +1,5 @@
 #pragma once
-// Training maps with random obstacle cells (paper 4.2.2, SPEC.md section 8): cells are
+// Training maps with random obstacle cells (paper 4.2.2, conventions 8.6): cells are
 // drawn one at a time, uniformly over the whole map, and blocked until the blocked
 // ratio is met. Cells outside the map are blocked (Grid), so the map boundary is a
 // wall for the sampler as well.

@@ -1,6 +1,6 @@
 #pragma once
-// Random-policy sample collection for the SA and OA MDPs (paper 3.4.3, 4.2; SPEC.md
-// sections 7 and 8).
+// Random-policy sample collection for the SA and OA MDPs (paper 3.4.3, 4.2;
+// docs/conventions.md sections 7 and 8.5).
 //
 // Protocol (one std::mt19937_64 per call, draws in a fixed order, so the same map,
 // settings and seed give the same transitions bit for bit):

@@ -1,5 +1,5 @@
 #pragma once
-// The OA training study of paper 4.2 (Tables 6-8; SPEC.md section 9): N independent OA
+// The OA training study of paper 4.2 (Tables 6-8; conventions 9.2): N independent OA
 // trainings (seeds 0..N-1, fresh samples and, for random maps, a fresh map each), each
 // evaluated on the test course (course.h) together with ONE fixed SA policy.
 //

@@ -1,6 +1,6 @@
 #pragma once
 // One training: training map -> random-policy samples -> LSPI -> Policy (paper 3.4,
-// SPEC.md section 8). Used by `sgrl train` and `sgrl study`.
+// docs/conventions.md section 8). Used by `sgrl train` and `sgrl study`.
 //
 // Seeds: one training seed drives everything. The random training map and the sampler
 // get their own streams derived from it (deriveSeed), so the same seed gives the same
@@ -55,7 +55,7 @@ struct TrainingSettings {
   double gamma = 0.9;                ///< in [0, 1)
   double epsilon = 1e-4;             ///< > 0
   int maxIterations = 20;            ///< >= 1
-  double ridgePerSample = 1.7e-3;    ///< lambda = ridgePerSample x N (SPEC 8) unless ridge is set
+  double ridgePerSample = 1.7e-3;    ///< lambda = this x N (conventions 8.3) unless ridge is set
   std::optional<double> ridge;       ///< absolute lambda, >= 0
   std::string variant = "default";   ///< "default" or "paper" (policy file only)
   /// pi_0 of LSPI; UniformRandom draws from deriveSeed(seed, 3)

@@ -1,7 +1,7 @@
 #pragma once
 // The shared MovingAI scenarios and the 1 M-cell random map of the subgoal-graph
 // benchmarks: each map is loaded once per process with its .scen queries converted to
-// grid cells (SPEC 1), plus whatever graphs a benchmark builds from it.
+// grid cells (conventions 1), plus whatever graphs a benchmark builds from it.
 #include <map>
 #include <memory>
 #include <random>

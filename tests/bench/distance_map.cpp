@@ -1,4 +1,4 @@
-// Distance map benchmarks on the 1165 x 945 Willow Garage map (SPEC 3):
+// Distance map benchmarks on the 1165 x 945 Willow Garage map (conventions 3):
 //  * full build, reported as time per cell;
 //  * a 3x3 obstacle appearing then disappearing (setBlocked + setFree), next to a
 //    full rebuild timed in the same run, reported as the speed-up ratio.

@@ -1,4 +1,4 @@
-// LSPI cost on OA-sized problems (SPEC 8: 60,000 samples, 86 x 3 = 258 features, up
+// LSPI cost on OA-sized problems (conventions 8: 60,000 samples, 86 x 3 = 258 features, up
 // to 20 iterations) and the cost of one greedy policy decision.
 //
 // The samples are synthetic but OA-shaped: six readings in (0, 5], an action-dependent

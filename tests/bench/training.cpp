@@ -1,5 +1,6 @@
-// Cost of one OA training (SPEC 8 budget: sampling + LSPI of 60,000 samples within 2 s on
-// the 2-core machine) and of one course run. Timings are reported, never asserted.
+// Cost of one OA training (target of docs/training-study.md: sampling + LSPI of 60,000
+// samples within 2 s on the 2-core machine) and of one course run. Timings are reported,
+// never asserted.
 #include <benchmark/benchmark.h>
 
 #include "import/import_map.h"

@@ -1,4 +1,4 @@
-// The MDP definitions against SPEC.md section 7 and paper Table 2, case by case.
+// The MDP definitions against docs/conventions.md section 7 and paper Table 2, case by case.
 // Expected values are computed here from the written formulas.
 #include <gtest/gtest.h>
 

@@ -16,8 +16,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
-// The SPEC's ray layout written out independently: sensor i (0-based) casts n rays
-// spread evenly over [90 - 30 i, 90 - 30 (i + 1)] degrees, edges included.
+// The ray layout of docs/conventions.md section 6 written out independently: sensor i
+// (0-based) casts n rays spread evenly over [90 - 30 i, 90 - 30 (i + 1)] degrees, edges
+// included.
 std::vector<double> specRayAngles(int sensor, int n) {
   const double left = 90.0 - 30.0 * sensor;
   if (n == 1) return {(left - 15.0) * kDeg};

@@ -1,6 +1,6 @@
 #pragma once
 // Independent truth for path tests: random maps and a plain Dijkstra written from
-// SPEC 2 alone (it shares no code with the library's searches).
+// conventions 2 alone (it shares no code with the library's searches).
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -31,7 +31,7 @@ inline Grid randomMap(int width, int height, double density, std::uint64_t seed,
   return grid;
 }
 
-/// Single-source shortest path lengths (cells) on grid under SPEC 2; +inf where
+/// Single-source shortest path lengths (cells) on grid under conventions 2; +inf where
 /// unreachable or blocked. Written from the rules, not from the library.
 inline std::vector<double> dijkstraFrom(const Grid& grid, Cell source) {
   const int w = grid.width(), h = grid.height();

@@ -37,7 +37,7 @@ void expectOptimalAndRefinable(const Grid& grid, const SubgoalGraph& graph, Cell
   EXPECT_EQ(path.waypoints.back(), g);
   const auto refined = refineToCells(path.waypoints);
   const auto refinedLength = validCellPathLength(grid, refined);
-  ASSERT_TRUE(refinedLength.has_value()) << "refined path breaks SPEC 2";
+  ASSERT_TRUE(refinedLength.has_value()) << "refined path breaks conventions 2";
   EXPECT_NEAR(*refinedLength, path.length, 1e-9 * std::max(1.0, truth));
   // Interior waypoints are subgoals (Algorithm 1 returns [s, subgoals..., g]).
   for (std::size_t i = 1; i + 1 < path.waypoints.size(); ++i)

@@ -48,7 +48,7 @@ bool subgoalByDefinition(const Grid& grid, int x, int y) {
 
 // Brute force Definition 2/3: every cell on some shortest obstacle-free path from a to b
 // (h(a, c) + h(c, b) = h(a, b)) is free and, except a and b, no subgoal; every move
-// between two such cells that stays on a shortest path obeys SPEC 2.
+// between two such cells that stays on a shortest path obeys conventions 2.
 bool directlyHReachableBruteForce(const Grid& grid, Cell a, Cell b) {
   const Moves total = movesBetween(a, b);
   const auto onShortest = [&](Cell c) { return movesBetween(a, c) + movesBetween(c, b) == total; };

@@ -1,4 +1,4 @@
-// The test course (SPEC 9): boxes on the middle of every long subgoal segment, unknown
+// The test course (conventions 9.2): boxes on the middle of every long subgoal segment, unknown
 // to the plan; finish-line crossing against an analytic intersection; a course that is
 // passable for a robot that avoids obstacles but blocked for one that follows the plan.
 #include <gtest/gtest.h>

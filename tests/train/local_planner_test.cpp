@@ -1,4 +1,4 @@
-// The Fig. 5 local planner (SPEC 7): OA acts when S_min < 1.5, else SA; subgoals are
+// The Fig. 5 local planner (conventions 7.7): OA acts when S_min < 1.5, else SA; subgoals are
 // passed within 1.5 (intermediate) and 0.5 (final); collisions stop it. Policies here are
 // hand-made (one constant weight per action block) so the expected action is known.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Sample collection (SPEC 8): determinism, episode restarts, the action hold, terminal
+// Sample collection (conventions 8.5): determinism, episode restarts, the action hold, terminal
 // flags and rewards, checked against independent geometry and the MDP definitions.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// A small study (SPEC 9): ratios in [0, 1], identical with 1 and 2 jobs; the same seed
+// A small study (conventions 9.2): ratios in [0, 1], identical with 1 and 2 jobs; the same seed
 // gives a byte-identical policy file.
 #include <gtest/gtest.h>
 

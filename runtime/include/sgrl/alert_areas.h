@@ -1,5 +1,5 @@
 #pragma once
-// Alert areas (SPEC.md section 3, paper 3.3): free cells closer to an obstacle than
+// Alert areas (docs/conventions.md section 3, paper 3.3): free cells closer to an obstacle than
 // robot radius + safety distance. They are a threshold on one distance map, so any
 // radius is served without a rebuild. The planning grid blocks obstacles and alert
 // cells; policies never see it (sensors see the real geometry).

@@ -1,5 +1,5 @@
 #pragma once
-// Basis functions for the LSPI policies (paper 3.4, SPEC.md section 8).
+// Basis functions for the LSPI policies (paper 3.4, docs/conventions.md section 8).
 //
 // A state basis maps a raw state to a vector of state features:
 //   raw inputs  --normalise-->  x in [min, max]^n  --monomials-->  phi_s (plus extras)
@@ -14,7 +14,7 @@
 // descending lexicographic on the exponent tuple (e1, ..., en). For n = 2, order 2:
 //   1, x1, x2, x1^2, x1*x2, x2^2.
 // Extra features follow the monomials, in the order listed in the spec. The only
-// extras so far are the previous-action indicators of the OA MDP (SPEC 7): 1.0 when
+// extras so far are the previous-action indicators of the OA MDP (conventions 7.5): 1.0 when
 // the previous action was left (resp. right), else 0.0.
 //
 // Other bases (e.g. radial basis functions) get a new BasisKind; the spec, the
@@ -32,7 +32,7 @@
 
 namespace sgrl {
 
-/// Action indices shared by both MDPs and the policies (SPEC 5): 0 forward, 1 left, 2 right.
+/// Action indices shared by both MDPs and the policies (conventions 5): 0 forward, 1 left, 2 right.
 namespace action_index {
 inline constexpr int kForward = 0;
 inline constexpr int kLeft = 1;

@@ -1,7 +1,7 @@
 #pragma once
 // Debug drawing: a small interface runtime objects draw themselves through
 // (in the spirit of Recast's duDebugDraw). Everything is in WORLD coordinates
-// (SPEC.md section 1: x right, y up, world units); the implementation decides
+// (docs/conventions.md section 1: x right, y up, world units); the implementation decides
 // pixels, line widths and the y flip. The editor tools' PNG canvas implements it;
 // a game can implement it on top of its own renderer.
 //

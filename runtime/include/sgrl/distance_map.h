@@ -1,5 +1,5 @@
 #pragma once
-// Exact Euclidean distance map of an occupancy grid (SPEC.md section 3, paper 3.3).
+// Exact Euclidean distance map of an occupancy grid (docs/conventions.md section 3, paper 3.3).
 //
 // For every cell it holds the exact squared distance, in cells^2, from the cell's
 // centre to the centre of the nearest blocked cell. Cells outside the map count as
@@ -36,7 +36,7 @@ class DistanceMap {
 
   DistanceMap() = default;
   /// Full exact Euclidean distance transform of grid, O(width * height).
-  /// outsideIsBlocked: cells outside the map count as blocked (SPEC 3 default); when
+  /// outsideIsBlocked: cells outside the map count as blocked (conventions 3 default); when
   /// false only the grid's own blocked cells are obstacles.
   /// Throws std::invalid_argument if width or height exceeds kMaxSide.
   explicit DistanceMap(const Grid& grid, bool outsideIsBlocked = true);

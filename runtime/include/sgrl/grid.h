@@ -1,5 +1,5 @@
 #pragma once
-// Occupancy grid in the frames of SPEC.md section 1.
+// Occupancy grid in the frames of docs/conventions.md section 1.
 //
 // World frame: right-handed, x right, y up, angles counter-clockwise from +x.
 // Cell (x, y) covers world [ox + x*s, ox + (x+1)*s) x [oy + y*s, oy + (y+1)*s),
@@ -59,7 +59,7 @@ class Grid {
   std::size_t index(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
   }
-  /// Cells outside the map count as blocked (SPEC.md section 2).
+  /// Cells outside the map count as blocked (docs/conventions.md section 2).
   bool blocked(int x, int y) const { return !inBounds(x, y) || blocked_[index(x, y)] != 0; }
   bool free(int x, int y) const { return !blocked(x, y); }
   void setBlocked(int x, int y, bool isBlocked = true) { blocked_[index(x, y)] = isBlocked ? 1 : 0; }

@@ -1,5 +1,5 @@
 #pragma once
-// Grid A* under SPEC 2 (8-connected, sqrt(2) diagonals, no corner cutting): the H-time
+// Grid A* under conventions 2 (8-connected, sqrt(2) diagonals, no corner cutting): the H-time
 // baseline of paper Table 5 and the test oracle of the subgoal graph.
 //
 // Octile heuristic, binary heap with lazy deletion, ties broken toward larger g,

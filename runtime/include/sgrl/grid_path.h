@@ -1,7 +1,7 @@
 #pragma once
 // Shared vocabulary of grid path queries (grid A* and subgoal graphs): the query
-// status, the result type, start/goal snapping (SPEC 4) and an independent check
-// that a cell path obeys SPEC 2.
+// status, the result type, start/goal snapping (conventions 4.3) and an independent check
+// that a cell path obeys conventions 2.
 
 #include <optional>
 #include <string_view>
@@ -35,7 +35,7 @@ struct GridPath {
   bool found() const { return status == PathStatus::Found; }
 };
 
-/// Default snap radius (SPEC 4): cells.
+/// Default snap radius (conventions 4.3): cells.
 inline constexpr int kDefaultSnapRadius = 3;
 
 /// cell itself when free; else the free cell nearest to it (Euclidean, in cells) with
@@ -61,11 +61,11 @@ double waypointLength(const std::vector<Cell>& waypoints);
 void appendDiagonalFirstSegment(Cell a, Cell b, std::vector<Cell>& cells);
 
 /// Refines a waypoint sequence into the full cell path [w0, ..., wn] by joining
-/// consecutive waypoints with diagonal-first h-paths (SPEC 4 "SSG path").
+/// consecutive waypoints with diagonal-first h-paths (the "SSG path" of conventions 4.5).
 std::vector<Cell> refineToCells(const std::vector<Cell>& waypoints);
 
 /// Independent validity check of a cell path: every cell free, every step a single
-/// 8-connected move obeying SPEC 2 (no corner cutting). Returns the path length in
+/// 8-connected move obeying conventions 2 (no corner cutting). Returns the path length in
 /// cells, or nullopt for an invalid (or empty) path.
 std::optional<double> validCellPathLength(const Grid& grid, const std::vector<Cell>& cells);
 

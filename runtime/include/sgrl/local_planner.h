@@ -1,5 +1,5 @@
 #pragma once
-// The local (feasible-trajectory) planner of paper Fig. 5 (SPEC.md section 7): drives
+// The local (feasible-trajectory) planner of paper Fig. 5 (conventions 7.7): drives
 // the robot along a subgoal sequence with the SA and OA policies, one decision at a
 // time.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The two MDPs of the local planner (paper Table 1, Table 2; SPEC.md section 7) as
+// The two MDPs of the local planner (paper Table 1, Table 2; docs/conventions.md section 7) as
 // pure functions on plain numbers, plus the SA/OA arbitration of paper Fig. 5.
 //
 // Units: distances and sensor readings in world units (cells at the default cell
@@ -9,9 +9,9 @@
 // SA (subgoal approaching): raw state (d_g, a_g): distance to the current subgoal
 //   (>= 0) and the signed angle from the heading to it, in [-pi, pi], positive when
 //   the subgoal is on the left. Basis inputs: d~ = min(d_g / d_norm, 1) and the
-//   SIGNED a_g / pi (the sign must reach the basis, SPEC 7).
+//   SIGNED a_g / pi (the sign must reach the basis, conventions 7.1).
 // OA (obstacle avoiding): raw state (S1..S6): sensor readings in (0, D_max], sensors
-//   1-3 on the left, 4-6 on the right (SPEC 6). Basis inputs S_i / D_max. The default
+//   1-3 on the left, 4-6 on the right (conventions 6). Basis inputs S_i / D_max. The default
 //   OA basis also reads the previous action (two indicator features).
 //
 // Rewards are evaluated on the transition (s, a, s'): pass the state REACHED by the
@@ -59,7 +59,7 @@ struct SaSettings {
 
 /// Basis inputs (d~, a_g / pi) of the SA state; same normalisation as saBasisSpec().
 std::array<double, kSaInputCount> saBasisInputs(double distance, double angle, const SaSettings& settings = {});
-/// SPEC 7 SA reward with a~ = |a_g| / pi, d~ = min(d_g / d_norm, 1):
+/// SA reward (conventions 7.2) with a~ = |a_g| / pi, d~ = min(d_g / d_norm, 1):
 ///   +goalReward if d_g < d_n; else -a~ if |a_g| > behindThreshold; else 1 - d~ - a~.
 double saReward(double distance, double angle, const SaSettings& settings = {});
 /// The SA goal test (terminal transition): d_g < d_n.
@@ -81,7 +81,7 @@ bool parseOaRewardKind(const std::string& name, OaRewardKind& out);
 
 struct OaSettings {
   double maxRange = 5.0;                       ///< D_max: sensor range and normaliser, world units, > 0
-  OaRewardKind reward = OaRewardKind::Concise; ///< SPEC 7 default: concise plus penalty
+  OaRewardKind reward = OaRewardKind::Concise; ///< default (conventions 7.4): concise plus penalty
   bool actionChangePenalty = true;             ///< add -penalty when the action differs from the previous one
   double penalty = 0.1;                        ///< size of the action-change penalty (>= 0); paper: 0.2
   bool previousActionFeatures = true;          ///< basis appends "previous was left/right" (86 terms)
@@ -91,7 +91,7 @@ struct OaSettings {
   double safeDistance = 1.5;                   ///< D_sa of Table 2, world units
   double tieTolerance = 1e-9;                  ///< readings closer than this count as equal (Table 2 rows 3-4)
 
-  /// SPEC 7 default variant: previous-action features on, penalty 0.1.
+  /// The default variant (conventions 7.5): previous-action features on, penalty 0.1.
   static OaSettings defaults(OaRewardKind reward = OaRewardKind::Concise);
   /// The paper's exact variant: the 6-reading state only (84 terms), penalty 0.2.
   static OaSettings paper(OaRewardKind reward = OaRewardKind::Concise);

@@ -1,5 +1,5 @@
 #pragma once
-// The octile metric of SPEC.md section 2: 8-connected moves, cost 1 for a cardinal
+// The octile metric of docs/conventions.md section 2: 8-connected moves, cost 1 for a cardinal
 // move and sqrt(2) for a diagonal one, no corner cutting. Header-only so that the
 // hot loops of grid A* and the subgoal graph inline it.
 
@@ -10,7 +10,7 @@
 
 namespace sgrl {
 
-/// sqrt(2) to full double precision (SPEC 2 cost of a diagonal move).
+/// sqrt(2) to full double precision (the cost of a diagonal move, conventions 2).
 inline constexpr double kSqrt2 = 1.41421356237309504880;
 inline constexpr double kSqrt2Minus1 = kSqrt2 - 1.0;
 
@@ -32,7 +32,7 @@ inline constexpr int kDirectionDx[8] = {1, 0, -1, 0, 1, -1, -1, 1};
 inline constexpr int kDirectionDy[8] = {0, 1, 0, -1, 1, 1, -1, -1};
 
 /// True when the single move from (x, y) by (dx, dy) (each in -1..1, not both 0)
-/// is allowed on grid under SPEC 2: the target is free and, for a diagonal, both
+/// is allowed on grid under conventions 2: the target is free and, for a diagonal, both
 /// cardinal cells it passes are free. The source cell is not checked.
 inline bool moveAllowed(const Grid& grid, int x, int y, int dx, int dy) {
   if (grid.blocked(x + dx, y + dy)) return false;

@@ -1,11 +1,11 @@
 #pragma once
-// PhysicsScene: the Box2D world the robots sense and collide with (paper 3.1, SPEC.md 1, 6).
+// PhysicsScene: the Box2D world the robots sense and collide with (paper 3.1, conventions 1, 6).
 //
 // What it holds (all in one zero-gravity b2World, Box2D 2.4 pointer API):
 //   * Map geometry: the blocked cells of a Grid, merged into few axis-aligned boxes
 //     (greedy maximal rectangles: grow right, then up; disjoint, exact cover). One
 //     static body. staticRects() lists the rectangles.
-//   * Map boundary: outside the map is blocked (SPEC.md 2), so four thick static boxes
+//   * Map boundary: outside the map is blocked (conventions 2), so four thick static boxes
 //     frame the map's world rectangle (thickness: the larger map side, at least 1 unit).
 //   * Obstacles: box (with angle), circle, convex polygon; added, teleported and removed
 //     at run time. Static bodies: they never move on their own, the scene is never stepped.
@@ -30,7 +30,7 @@
 // true radius. Measured distances are exact up to float rounding (Box2D stores floats:
 // about 1e-7 relative to the coordinates, i.e. < 1e-4 on a 512-cell map).
 //
-// Units: world units (SPEC.md 1; a cell is cellSize units), angles in radians CCW.
+// Units: world units (conventions 1; a cell is cellSize units), angles in radians CCW.
 // Threading: the const queries may run concurrently from several threads; add / move /
 // remove need exclusive access. Results are deterministic: same scene, same calls,
 // same bits.

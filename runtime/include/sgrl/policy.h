@@ -1,6 +1,6 @@
 #pragma once
 // A trained LSPI policy: a state basis, one weight block per action, and a fast
-// greedy action from a raw state (paper 3.4, SPEC.md section 8).
+// greedy action from a raw state (paper 3.4, docs/conventions.md section 8).
 //
 //   Q(s, a) = phi_s . w_a,   phi_s = basis features of the raw state (sgrl/basis.h),
 //   w_a = weights()[a*k, (a+1)*k),  k = basis().stateFeatureCount().

@@ -1,7 +1,7 @@
 #pragma once
-// The tracked (skid-steer) robot of paper section 3.1, as fixed by SPEC.md section 5.
+// The tracked (skid-steer) robot of paper section 3.1, as fixed by docs/conventions.md section 5.
 //
-// Frames (SPEC.md section 1): world x right, y up; theta in radians, counter-clockwise
+// Frames (docs/conventions.md section 1): world x right, y up; theta in radians, counter-clockwise
 // from +x. The pose is the centre of the robot's disk and its heading.
 //
 // Kinematics (the paper's equation (1) with its typo fixed; its turning sign kept):
@@ -12,14 +12,14 @@
 // when omega == 0); stepPose() integrates it in closed form, so one 0.1 s step equals
 // any number of tiny Euler steps up to rounding.
 //
-// The three actions (SPEC.md section 5), index 0, 1, 2 in this order:
+// The three actions (docs/conventions.md section 5), index 0, 1, 2 in this order:
 //     Forward (wl, wr) = (0.5, 0.5): straight, v = 0.5
 //     Left    (wl, wr) = (0.5, 0):   CCW arc, v = 0.25, omega = +0.5, radius 0.5
 //     Right   (wl, wr) = (0, 0.5):   CW arc,  v = 0.25, omega = -0.5, radius 0.5
 // (speeds at the default R = 1, lB = 1). No action turns in place.
 //
 // Example:
-//     sgrl::RobotSettings settings;                     // SPEC defaults
+//     sgrl::RobotSettings settings;                     // defaults of conventions 5
 //     sgrl::RobotPose pose{2.5, 3.5, 0.0};
 //     pose = sgrl::stepPose(pose, sgrl::Action::Left, settings.decisionInterval, settings);
 // For motion through a scene with collision checks see robot_motion.h.
@@ -69,7 +69,7 @@ struct WheelSpeeds {
   friend constexpr bool operator!=(const WheelSpeeds& a, const WheelSpeeds& b) { return !(a == b); }
 };
 
-/// The wheel speeds of an action (SPEC.md section 5): forward (0.5, 0.5),
+/// The wheel speeds of an action (docs/conventions.md section 5): forward (0.5, 0.5),
 /// left (0.5, 0), right (0, 0.5).
 constexpr WheelSpeeds wheelSpeeds(Action action) {
   switch (action) {

@@ -3,7 +3,7 @@
 // RobotSettings::decisionInterval, 0.5 s by default) integrated in substeps
 // (integrationStep, 0.1 s), with a collision check after every substep.
 //
-// Collision (SPEC.md section 6): the robot's disk (radius RobotSettings::radius, centred
+// Collision (conventions 6): the robot's disk (radius RobotSettings::radius, centred
 // on the pose) overlaps map geometry, the map boundary (outside the map is blocked, so
 // leaving the map collides), an obstacle or another agent. Touching is not overlapping.
 // The robot's own registered body (`self`, may be null) is ignored.

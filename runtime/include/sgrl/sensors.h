@@ -1,5 +1,5 @@
 #pragma once
-// The robot's six range sensors (paper 3.1, SPEC.md section 6): the OA state S1..S6.
+// The robot's six range sensors (paper 3.1, docs/conventions.md section 6): the OA state S1..S6.
 //
 // Sensor i (1..6 in the paper, index i-1 here) covers the 30 degree cone
 // [90 - 30(i-1), 90 - 30 i] degrees from the heading, positive angles to the LEFT
@@ -23,7 +23,7 @@
 // const and may run concurrently on one scene.
 //
 // Example:
-//     sgrl::RangeSensors sensors;                       // SPEC defaults
+//     sgrl::RangeSensors sensors;                       // defaults of conventions 6
 //     sgrl::SensorReadings s = sensors.read(scene, pose, selfBody);
 //     double leftFront = s[2];                          // S3, cone [30, 0] degrees
 

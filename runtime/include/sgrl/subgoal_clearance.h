@@ -1,6 +1,6 @@
 #pragma once
 // Clearance primitives of Simple Subgoal Graphs (Uras, Koenig, Hernandez 2013; paper
-// Definitions 1-3, SPEC 4), shared by graph construction, queries and later variants
+// Definitions 1-3, conventions 4), shared by graph construction, queries and later variants
 // (two-level graphs, local repair).
 //
 // Definition 1: a free cell s is a subgoal iff for some diagonal d = c1 + c2 the cell
@@ -106,7 +106,7 @@ void SubgoalClearance::forEachDirectHReachable(Cell s, Visit&& visit) const {
     int x = s.x, y = s.y;
     const Clearances* cell = &origin;
     for (;;) {
-      if (cell->moves[horizontal] == 0 && !free(x + dx, y)) break;  // SPEC 2: no corner cutting
+      if (cell->moves[horizontal] == 0 && !free(x + dx, y)) break;  // corner cut (conventions 2)
       if (cell->moves[vertical] == 0 && !free(x, y + dy)) break;
       x += dx;
       y += dy;

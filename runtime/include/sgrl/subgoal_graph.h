@@ -1,5 +1,5 @@
 #pragma once
-// Simple Subgoal Graph (paper 3.3, Algorithm 1, Definitions 1-3; SPEC 4) on a
+// Simple Subgoal Graph (paper 3.3, Algorithm 1, Definitions 1-3; conventions 4) on a
 // planning grid (obstacles + alert cells blocked).
 //
 // Layout: subgoal coordinates in id order (row-major from the bottom-left), edges in
@@ -78,7 +78,7 @@ class SubgoalGraph {
   /// and A* over the graph with the octile heuristic. A blocked (alert) start or goal
   /// is first snapped to the nearest free cell within snapRadius cells (>= 0).
   /// On Found, out.waypoints = [start, subgoals..., goal] and out.length is the exact
-  /// octile length in cells (equal to the optimal grid length, SPEC 2).
+  /// octile length in cells (equal to the optimal grid length, conventions 2).
   PathStatus findPath(Cell start, Cell goal, SubgoalQueryWorkspace& workspace, GridPath& out,
                       int snapRadius = kDefaultSnapRadius) const;
   GridPath findPath(Cell start, Cell goal, SubgoalQueryWorkspace& workspace,

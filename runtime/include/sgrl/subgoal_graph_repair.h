@@ -1,5 +1,5 @@
 #pragma once
-// A simple subgoal graph (SPEC 4) that follows edits of its grid by local repair: a door
+// A simple subgoal graph (conventions 4) that follows edits of its grid by local repair: a door
 // closes (setBlocked) or a wall is destroyed (setFree) and only the affected subgoals and
 // edges change, so that afterwards the graph equals a full rebuild of the edited grid
 // (same subgoal cells, same edges; compare with subgoalCells() / edgeCellPairs()).

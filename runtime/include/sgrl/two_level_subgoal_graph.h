@@ -1,11 +1,11 @@
 #pragma once
 // Two-level subgoal graph (TSG; Uras, Koenig, Hernandez 2013) on a planning grid: the
-// subgoals of the simple graph (SubgoalGraph, SPEC 4) split into global and local ones
+// subgoals of the simple graph (SubgoalGraph, conventions 4) split into global and local ones
 // so that a query searches only the global subgoals plus the local subgoals that touch
 // its start or goal. Same query contract as SubgoalGraph::findPath: the answer is a
 // sequence [start, subgoals..., goal] whose consecutive cells are directly h-reachable
 // (added edges are expanded back into their intermediate subgoals), and its length is
-// the optimal grid length of SPEC 2.
+// the optimal grid length of conventions 2.
 //
 // Construction (docs/two-level-and-repair.md): start from the simple graph with every
 // subgoal global. Visit the subgoals in id order; subgoal s becomes local when, for

@@ -1,4 +1,4 @@
-// The Fig. 5 local planner: SA/OA arbitration along a subgoal sequence (SPEC.md 7).
+// The Fig. 5 local planner: SA/OA arbitration along a subgoal sequence (conventions 7.7).
 #include "sgrl/local_planner.h"
 
 #include <cmath>

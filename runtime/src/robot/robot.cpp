@@ -1,4 +1,4 @@
-// Skid-steer kinematics with closed-form arc integration (SPEC.md section 5).
+// Skid-steer kinematics with closed-form arc integration (docs/conventions.md section 5).
 #include "sgrl/robot.h"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Six cone range sensors from Box2D ray fans (SPEC.md section 6).
+// Six cone range sensors from Box2D ray fans (docs/conventions.md section 6).
 #include "sgrl/sensors.h"
 
 #include <algorithm>

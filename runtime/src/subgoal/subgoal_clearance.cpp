@@ -21,7 +21,7 @@ SubgoalClearance::SubgoalClearance(const Grid& grid) : width_(grid.width()), hei
   clearances_.assign(w * h, Clearances{{0, 0, 0, 0}, kFreeCell});
   if (w == 0 || h == 0) return;
   // The occupancy with a blocked border one cell wide, so that neighbour reads need no
-  // bounds checks (cells outside the map are blocked, SPEC 2). Rebuilding a baked level
+  // bounds checks (cells outside the map are blocked, conventions 2). Rebuilding a baked level
   // runs this on every load, so it is written for speed: row pointers, no branches on
   // the border.
   const std::size_t pw = w + 2;
