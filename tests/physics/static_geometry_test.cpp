@@ -50,7 +50,7 @@ TEST(StaticGeometry, RealMapNeedsFarFewerFixturesThanBlockedCells) {
   const PhysicsScene scene(grid);
   expectExactCover(grid, scene.staticRects());
   // One fixture per merged rectangle plus the four boundary boxes.
-  EXPECT_EQ(static_cast<std::size_t>(scene.box2dWorld().GetProxyCount()), scene.mapFixtureCount() + 4);
+  EXPECT_EQ(scene.broadPhaseShapeCount(), scene.mapFixtureCount() + 4);
   EXPECT_LT(scene.mapFixtureCount() * 10, grid.blockedCount())
       << scene.mapFixtureCount() << " fixtures for " << grid.blockedCount() << " blocked cells";
 }

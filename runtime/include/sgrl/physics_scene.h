@@ -55,8 +55,6 @@
 #include "sgrl/result.h"
 #include "sgrl/span.h"
 
-class b2World;
-
 namespace sgrl {
 
 /// Handle of an obstacle or agent body. Zero is null; removed bodies' handles are stale.
@@ -190,9 +188,9 @@ class PhysicsScene {
   /// As overlapsDisk, and says what was touched.
   std::optional<DiskContact> diskOverlap(Vec2 centre, double radius, BodyId ignore = {}) const;
 
-  /// The underlying Box2D world, for drawing or debugging. Do not add or remove bodies
-  /// through it; user data of bodies is owned by the scene.
-  const b2World& box2dWorld() const;
+  /// Shapes in the physics engine's broad phase (every fixture of every body, the map's
+  /// boundary boxes included), as the engine itself counts them: for statistics and tests.
+  std::size_t broadPhaseShapeCount() const;
 
  private:
   struct Slot;

@@ -257,7 +257,7 @@ PhysicsScene::~PhysicsScene() = default;
 PhysicsScene::PhysicsScene(PhysicsScene&&) noexcept = default;
 PhysicsScene& PhysicsScene::operator=(PhysicsScene&&) noexcept = default;
 
-const b2World& PhysicsScene::box2dWorld() const { return *impl_->world; }
+std::size_t PhysicsScene::broadPhaseShapeCount() const { return static_cast<std::size_t>(impl_->world->GetProxyCount()); }
 
 const PhysicsScene::Slot* PhysicsScene::liveSlot(BodyId body) const {
   if (body.isNull() || body.index1 > impl_->slots.size()) return nullptr;
