@@ -4,37 +4,15 @@
 // allocation is tracked by replacing the global operator new in this test program.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <string>
 
 #include "import/movingai_import.h"
-
-namespace {
-std::atomic<std::size_t> largestAllocation{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  std::size_t seen = largestAllocation.load(std::memory_order_relaxed);
-  while (size > seen && !largestAllocation.compare_exchange_weak(seen, size, std::memory_order_relaxed)) {
-  }
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-// gcc cannot see that these pair with the operator new above (it was replaced too).
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "largest_allocation.h"  // replaces operator new: in this file only
 
 namespace sgrl::tools {
 namespace {
+
+using test::largestAllocation;
 
 TEST(MovingAiAllocation, ShortRowsFailBeforeTheGridIsAllocated) {
   const std::string wide = "type octile\nheight 2\nwidth 134217728\nmap\n..\n..\n";
