@@ -10,6 +10,7 @@
 
 #include "bake/bake.h"
 #include "command.h"
+#include "report_text.h"
 #include "render/atomic_file.h"
 #include "train/terminal_progress.h"
 
@@ -49,12 +50,6 @@ Status parsePolicies(const std::string& text, tools::BakeOptions& bake) {
   bake.saPolicyPath = text.substr(0, comma);
   bake.oaPolicyPath = text.substr(comma + 1);
   return Status::success();
-}
-
-std::string hex32(std::uint32_t value) {
-  char text[11];
-  std::snprintf(text, sizeof text, "0x%08x", value);
-  return text;
 }
 
 int run(BakeCommandOptions& options) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "command.h"
+#include "report_text.h"
 #include "sgrl/nav_asset.h"
 
 namespace sgrl::cli {
@@ -20,12 +21,6 @@ struct InspectOptions {
   bool json = false;
   bool verify = false;
 };
-
-std::string hex32(std::uint32_t value) {
-  char text[11];
-  std::snprintf(text, sizeof text, "0x%08x", value);
-  return text;
-}
 
 nlohmann::ordered_json fieldsJson(const std::vector<NavTextField>& fields) {
   nlohmann::ordered_json object = nlohmann::ordered_json::object();

@@ -21,6 +21,26 @@ std::string describeNumber(double value) {
   return text;
 }
 
+// Builds a graph of kind Graph on the planning grid into graph.
+template <class Graph, class Variant, class... Settings>
+Status buildGraph(Variant& graph, const Grid& planning, const Settings&... settings) {
+  Result<Graph> built = Graph::build(planning, settings...);
+  if (!built) return built.error();
+  graph = std::move(*built);
+  return Status::success();
+}
+
+// count(graph) of the asset's graph, 0 when it has none.
+template <class Variant, class Count>
+std::size_t countOf(const Variant& graph, Count count) {
+  return std::visit(
+      [&](const auto& held) -> std::size_t {
+        if constexpr (std::is_same_v<std::decay_t<decltype(held)>, std::monostate>) return 0;
+        else return count(held);
+      },
+      graph);
+}
+
 }  // namespace
 
 const char* navGraphKindName(NavGraphKind kind) {
@@ -78,26 +98,11 @@ Result<NavAsset> NavAsset::build(NavAssetInput input, const std::function<void(N
                  "to an obstacle is " + describeNumber(asset.distanceMap_.maxDistance()) +
                  " world units); use a smaller radius or safety distance, or finer cells"};
   report(NavBuildStage::Graph);
-  switch (input.graphKind) {
-    case NavGraphKind::Simple: {
-      Result<SubgoalGraph> graph = SubgoalGraph::build(asset.planning_);
-      if (!graph) return graph.error();
-      asset.graph_ = std::move(*graph);
-      break;
-    }
-    case NavGraphKind::TwoLevel: {
-      Result<TwoLevelSubgoalGraph> graph = TwoLevelSubgoalGraph::build(asset.planning_);
-      if (!graph) return graph.error();
-      asset.graph_ = std::move(*graph);
-      break;
-    }
-    case NavGraphKind::Hierarchy: {
-      Result<SubgoalHierarchy> graph = SubgoalHierarchy::build(asset.planning_, input.hierarchy);
-      if (!graph) return graph.error();
-      asset.graph_ = std::move(*graph);
-      break;
-    }
-  }
+  Status built = input.graphKind == NavGraphKind::Simple     ? buildGraph<SubgoalGraph>(asset.graph_, asset.planning_)
+                 : input.graphKind == NavGraphKind::TwoLevel ? buildGraph<TwoLevelSubgoalGraph>(asset.graph_, asset.planning_)
+                                                            : buildGraph<SubgoalHierarchy>(asset.graph_, asset.planning_,
+                                                                                           input.hierarchy);
+  if (!built) return built.error();
   asset.sa_ = std::move(input.sa);
   asset.oa_ = std::move(input.oa);
   asset.bakeInfo_ = std::move(input.bakeInfo);
@@ -112,21 +117,11 @@ NavGraphKind NavAsset::graphKind() const {
 }
 
 std::size_t NavAsset::subgoalCount() const {
-  return std::visit(
-      [](const auto& graph) -> std::size_t {
-        if constexpr (std::is_same_v<std::decay_t<decltype(graph)>, std::monostate>) return 0;
-        else return graph.subgoalCount();
-      },
-      graph_);
+  return countOf(graph_, [](const auto& graph) { return graph.subgoalCount(); });
 }
 
 std::size_t NavAsset::edgeCount() const {
-  return std::visit(
-      [](const auto& graph) -> std::size_t {
-        if constexpr (std::is_same_v<std::decay_t<decltype(graph)>, std::monostate>) return 0;
-        else return graph.edgeCount();
-      },
-      graph_);
+  return countOf(graph_, [](const auto& graph) { return graph.edgeCount(); });
 }
 
 std::string NavAsset::graphDescription() const {
