@@ -30,7 +30,7 @@ const char* downsamplePolicyName(DownsamplePolicy policy) {
   return "any";
 }
 
-Result<NavPolicy> toNavPolicy(const PolicyFile& file) {
+NavPolicy toNavPolicy(const PolicyFile& file) {
   NavPolicy policy;
   policy.policy = file.policy;
   // The training object in the policy file's own order, each value as JSON text.
@@ -67,9 +67,8 @@ std::string jsonText(const nlohmann::json& value) { return value.dump(); }
 Result<NavPolicy> loadNavPolicy(const std::string& path, MdpKind expected) {
   Result<PolicyFile> file = readPolicyJson(path);
   if (!file) return file.error();
-  Result<NavPolicy> policy = toNavPolicy(*file);
-  if (!policy) return policy;
-  if (Status kind = checkPolicyKind(*policy, expected, path); !kind) return kind.error();
+  NavPolicy policy = toNavPolicy(*file);
+  if (Status kind = checkPolicyKind(policy, expected, path); !kind) return kind.error();
   return policy;
 }
 
