@@ -58,8 +58,9 @@ int run(const ExportOptions& options) {
     // A baked level carries its distance map and planning grid; a map file builds them.
     std::optional<DistanceMap> built;
     if (!source->asset) {
-      if (Status size = checkDistanceMapSize(grid); !size) return badInput(size.message());
-      built.emplace(grid);
+      Result<DistanceMap> map = buildDistanceMap(*source);
+      if (!map) return badInput(map.message());
+      built.emplace(std::move(map).value());
     }
     const DistanceMap& distances = source->asset ? source->asset->distanceMap() : *built;
     if (options.layer == "alert") {

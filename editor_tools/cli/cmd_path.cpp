@@ -247,10 +247,11 @@ int run(const PathOptions& options) {
   // Planning grid: obstacles plus alert cells (conventions 3), or the raw map with --no-alert.
   Grid planning = grid;
   if (!options.noAlert) {
-    if (Status size = checkDistanceMapSize(grid); !size) return badInput(size.message());
     const auto distanceStart = std::chrono::steady_clock::now();
-    const DistanceMap distances(grid);
+    Result<DistanceMap> built = buildDistanceMap(*source);
     const double distanceMs = millisecondsSince(distanceStart);
+    if (!built) return badInput(built.message());
+    const DistanceMap& distances = *built;
     planning = planningGrid(distances, source->alert);
     report["distance_map"] = {{"build_ms", distanceMs}, {"max_distance", distances.maxDistance()}};
     report["alert"] = {{"robot_radius", source->alert.robotRadius},

@@ -27,10 +27,17 @@ class RenderData {
   explicit RenderData(const MapSource& source) : source_(source) {}
   const Grid& grid() const { return source_.map.grid; }
   const AlertSettings& alert() const { return source_.alert; }
-  const DistanceMap& distanceMap() {
-    if (source_.asset) return source_.asset->distanceMap();
-    if (!distanceMap_) distanceMap_ = DistanceMap(grid());
-    return *distanceMap_;
+  /// Builds a map file's distance map (a baked level carries its own). Call before
+  /// distanceMap(), distances(), planning() and buildSubgoalGraph().
+  Status buildDistanceMap() {
+    if (source_.asset || distanceMap_) return Status::success();
+    Result<DistanceMap> built = cli::buildDistanceMap(source_);
+    if (!built) return built.error();
+    distanceMap_ = std::move(built).value();
+    return Status::success();
+  }
+  const DistanceMap& distanceMap() const {
+    return source_.asset ? source_.asset->distanceMap() : *distanceMap_;
   }
   const std::vector<double>& distances() {
     if (distances_.empty()) {
@@ -117,22 +124,25 @@ class RenderData {
 struct Layer {
   const char* name;
   const char* caption;  // under the panel, after "(a) "
+  bool needsDistanceMap;  // draws from the distance map (or what is built on it: alert cells, graph)
   void (*draw)(tools::Canvas& canvas, RenderData& data);
 };
 
 // Order is the order `--help` lists them in.
 const Layer kLayers[] = {
-    {"grid", "original map", [](tools::Canvas& c, RenderData& d) { tools::drawGridLayer(c, d.grid()); }},
-    {"distance", "distance map",
+    {"grid", "original map", false, [](tools::Canvas& c, RenderData& d) { tools::drawGridLayer(c, d.grid()); }},
+    {"distance", "distance map", true,
      [](tools::Canvas& c, RenderData& d) { tools::drawDistanceLayer(c, d.grid(), d.distances()); }},
-    {"alert", "alert areas",
+    {"alert", "alert areas", true,
      [](tools::Canvas& c, RenderData& d) { tools::drawAlertLayer(c, d.grid(), d.planning()); }},
-    {"cells", "cell borders", [](tools::Canvas& c, RenderData& d) { tools::drawCellLinesLayer(c, d.grid()); }},
-    {"subgoals", "subgoals",
+    {"cells", "cell borders", false,
+     [](tools::Canvas& c, RenderData& d) { tools::drawCellLinesLayer(c, d.grid()); }},
+    {"subgoals", "subgoals", true,
      [](tools::Canvas& c, RenderData& d) { tools::drawSubgoalLayer(c, d.grid(), d.subgoals()); }},
-    {"edges", "subgoal graph edges",
+    {"edges", "subgoal graph edges", true,
      [](tools::Canvas& c, RenderData& d) { tools::drawEdgeLayer(c, d.grid(), d.edges()); }},
-    {"path", "SSG path (--path)", [](tools::Canvas& c, RenderData& d) { tools::drawPathLayer(c, d.pathPoints()); }},
+    {"path", "SSG path (--path)", true,
+     [](tools::Canvas& c, RenderData& d) { tools::drawPathLayer(c, d.pathPoints()); }},
 };
 
 std::string layerNames() {
@@ -234,8 +244,6 @@ int run(const RenderOptions& options) {
   Result<MapSource> source = loadMapSource(options.map);
   if (!source) return badInput(source.message());
   const Grid& grid = source->map.grid;
-  if (!source->asset)
-    if (Status size = checkDistanceMapSize(grid); !size) return badInput(size.message());
 
   const auto arrangement = tools::chooseArrangement(grid.width(), grid.height(), static_cast<int>(panels->size()));
   const double pixelsPerCell = options.scale > 0.0
@@ -257,14 +265,17 @@ int run(const RenderOptions& options) {
                     std::to_string(kMaxImageSide) + " px a side (lower --scale)");
 
   RenderData data(*source);
-  bool wantsPath = false, wantsGraph = !options.path.empty();
+  bool wantsPath = false, wantsGraph = !options.path.empty(), wantsDistanceMap = wantsGraph || options.stats;
   for (const auto& panel : *panels)
     for (const Layer* layer : panel) {
       const std::string name = layer->name;
       wantsPath = wantsPath || name == "path";
       wantsGraph = wantsGraph || name == "path" || name == "subgoals" || name == "edges";
+      wantsDistanceMap = wantsDistanceMap || layer->needsDistanceMap;
     }
   if (wantsPath && options.path.empty()) return badInput("layer 'path' needs --path X,Y:X,Y (world coordinates)");
+  if (wantsDistanceMap)
+    if (Status built = data.buildDistanceMap(); !built) return badInput(built.message());
   if (wantsGraph)
     if (Status built = data.buildSubgoalGraph(); !built) return badInput(built.message());
   if (!options.path.empty())

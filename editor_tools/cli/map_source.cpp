@@ -96,12 +96,10 @@ Result<MapSource> loadMapSource(const MapSourceOptions& options) {
   return MapSource{std::move(*imported), AlertSettings{options.robotRadius, options.safetyDistance}, nullptr};
 }
 
-Status checkDistanceMapSize(const Grid& grid) {
-  if (grid.width() > DistanceMap::kMaxSide || grid.height() > DistanceMap::kMaxSide)
-    return Error{"map of " + std::to_string(grid.width()) + " x " + std::to_string(grid.height()) +
-                 " cells is too large for the distance map (at most " + std::to_string(DistanceMap::kMaxSide) +
-                 " cells a side); use --downsample"};
-  return Status::success();
+Result<DistanceMap> buildDistanceMap(const MapSource& source) {
+  Result<DistanceMap> built = DistanceMap::build(source.map.grid);
+  if (!built) return Error{"map file '" + source.map.sourcePath + "': " + built.message() + "; use --downsample"};
+  return built;
 }
 
 }  // namespace sgrl::cli

@@ -50,7 +50,8 @@ bool isNavAssetPath(const std::string& path);
 /// names the option or file at fault and the fix (hand it to badInput).
 Result<MapSource> loadMapSource(const MapSourceOptions& options);
 
-/// An error if `grid` is too large for a DistanceMap (see DistanceMap::kMaxSide).
-Status checkDistanceMapSize(const Grid& grid);
+/// The distance map of a map file's grid; the error (grid over DistanceMap::kMaxSide cells
+/// a side) names the file and --downsample, for badInput.
+Result<DistanceMap> buildDistanceMap(const MapSource& source);
 
 }  // namespace sgrl::cli

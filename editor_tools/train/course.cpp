@@ -48,7 +48,9 @@ Result<Course> Course::build(const Grid& office, const CourseSettings& settings)
   Course course;
   course.settings_ = settings;
   course.map_ = office;
-  course.planning_ = sgrl::planningGrid(DistanceMap(office), settings.alert);
+  Result<DistanceMap> distances = DistanceMap::build(office);
+  if (!distances) return Error{"course: " + distances.message(), distances.code()};
+  course.planning_ = sgrl::planningGrid(*distances, settings.alert);
   Result<SubgoalGraph> graph = SubgoalGraph::build(course.planning_);
   if (!graph) return Error{"course: " + graph.message()};
   SubgoalQueryWorkspace workspace;

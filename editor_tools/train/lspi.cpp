@@ -10,11 +10,11 @@ const char* initialPolicyName(InitialPolicy policy) {
   return policy == InitialPolicy::UniformRandom ? "random" : "first";
 }
 
-bool parseInitialPolicy(const std::string& name, InitialPolicy& out) {
-  if (name == "first") out = InitialPolicy::FirstAction;
-  else if (name == "random") out = InitialPolicy::UniformRandom;
-  else return false;
-  return true;
+Result<InitialPolicy> parseInitialPolicy(const std::string& name) {
+  for (InitialPolicy policy : {InitialPolicy::FirstAction, InitialPolicy::UniformRandom})
+    if (name == initialPolicyName(policy)) return policy;
+  return Error{"unknown initial policy \"" + name + "\"; expected \"" + initialPolicyName(InitialPolicy::FirstAction) +
+               "\" or \"" + initialPolicyName(InitialPolicy::UniformRandom) + "\""};
 }
 
 namespace {

@@ -45,7 +45,8 @@ enum class InitialPolicy {
   UniformRandom,  ///< a uniform random action per sample, drawn from initialPolicySeed
 };
 const char* initialPolicyName(InitialPolicy policy);          ///< "first" or "random"
-bool parseInitialPolicy(const std::string& name, InitialPolicy& out);
+/// Inverse of initialPolicyName; an unknown name fails with a message listing the accepted ones.
+Result<InitialPolicy> parseInitialPolicy(const std::string& name);
 
 struct LspiSettings {
   double gamma = 0.9;               ///< discount factor, in [0, 1)

@@ -86,7 +86,9 @@ Result<BasisSpec> readBasis(const Reader& reader, const json& basis) {
   POLICY_JSON_MEMBER(kind, basis, "kind", "basis.kind");
   std::string kindName;
   POLICY_JSON_TRY(kindName, reader.string(*kind, "basis.kind"));
-  if (!parseBasisKind(kindName, spec.kind)) return reader.fail("basis.kind", "must be \"polynomial\", got \"" + kindName + "\"");
+  const Result<BasisKind> parsedKind = parseBasisKind(kindName);
+  if (!parsedKind) return reader.fail("basis.kind", "is not valid: " + parsedKind.message());
+  spec.kind = *parsedKind;
 
   POLICY_JSON_MEMBER(order, basis, "order", "basis.order");
   std::int64_t orderValue = 0;
@@ -120,11 +122,9 @@ Result<BasisSpec> readBasis(const Reader& reader, const json& basis) {
       const std::string path = "basis.extra_features[" + std::to_string(i) + "]";
       std::string name;
       POLICY_JSON_TRY(name, reader.string((*extras)[i], path));
-      ExtraFeature feature{};
-      if (!parseExtraFeature(name, feature)) {
-        return reader.fail(path, "must be \"previous_action_left\" or \"previous_action_right\", got \"" + name + "\"");
-      }
-      spec.extras.push_back(feature);
+      const Result<ExtraFeature> feature = parseExtraFeature(name);
+      if (!feature) return reader.fail(path, "is not valid: " + feature.message());
+      spec.extras.push_back(*feature);
     }
   }
   return spec;
@@ -250,10 +250,10 @@ Result<PolicyFile> policyFromJson(const json& document, const std::string& sourc
                                       "; re-train or convert the policy with this version of sgrl");
   }
   POLICY_JSON_MEMBER(mdpField, document, "mdp", "mdp");
-  MdpKind mdp{};
-  if (!mdpField->is_string() || !parseMdpKind(mdpField->get<std::string>(), mdp)) {
-    return reader.fail("mdp", "must be \"sa\" or \"oa\", got " + mdpField->dump());
-  }
+  if (!mdpField->is_string()) return reader.fail("mdp", "must be the string \"sa\" or \"oa\", got " + mdpField->dump());
+  const Result<MdpKind> parsedMdp = parseMdpKind(mdpField->get<std::string>());
+  if (!parsedMdp) return reader.fail("mdp", "is not valid: " + parsedMdp.message());
+  const MdpKind mdp = *parsedMdp;
   POLICY_JSON_MEMBER(basisField, document, "basis", "basis");
   BasisSpec spec;
   POLICY_JSON_TRY(spec, readBasis(reader, *basisField));

@@ -9,11 +9,12 @@ namespace sgrl::tools {
 Result<ResolvedTraining> resolveTrainingOptions(const TrainingOptions& options) {
   ResolvedTraining out;
   TrainingSettings& s = out.settings;
-  if (!parseMdpKind(options.mdp, s.mdp))
-    return Error{"--mdp '" + options.mdp + "' is not valid; expected sa or oa"};
-  OaRewardKind reward{};
-  if (!parseOaRewardKind(options.reward, reward))
-    return Error{"--reward '" + options.reward + "' is not valid; expected concise or comparative"};
+  const Result<MdpKind> mdp = parseMdpKind(options.mdp);
+  if (!mdp) return Error{"--mdp '" + options.mdp + "' is not valid: " + mdp.message()};
+  s.mdp = *mdp;
+  const Result<OaRewardKind> parsedReward = parseOaRewardKind(options.reward);
+  if (!parsedReward) return Error{"--reward '" + options.reward + "' is not valid: " + parsedReward.message()};
+  const OaRewardKind reward = *parsedReward;
   if (options.variant == "default") {
     s.sampling.oa = OaSettings::defaults(reward);
   } else if (options.variant == "paper") {
@@ -46,8 +47,10 @@ Result<ResolvedTraining> resolveTrainingOptions(const TrainingOptions& options) 
   if (options.maxIterations < 1 || options.maxIterations > 1000)
     return Error{"--max-iterations must be 1 to 1000"};
   s.maxIterations = options.maxIterations;
-  if (!parseInitialPolicy(options.initialPolicy, s.initialPolicy))
-    return Error{"--initial-policy '" + options.initialPolicy + "' is not valid; expected first or random"};
+  const Result<InitialPolicy> initialPolicy = parseInitialPolicy(options.initialPolicy);
+  if (!initialPolicy)
+    return Error{"--initial-policy '" + options.initialPolicy + "' is not valid: " + initialPolicy.message()};
+  s.initialPolicy = *initialPolicy;
   out.map = trainingMapChoice(options.map, options.office.empty() ? findOfficeMap() : options.office);
   if (options.randomMaps < 1 || options.randomMaps > 10000) return Error{"--random-maps must be 1 to 10000"};
   out.map.randomMapCount = options.randomMaps;

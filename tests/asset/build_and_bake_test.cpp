@@ -46,7 +46,7 @@ TEST(NavAssetBuild, ARobotTooLargeForEveryCellNamesTheLargestDistance) {
     grid.setBlocked(0, i);
     grid.setBlocked(10, i);
   }
-  const DistanceMap truth(grid);
+  const DistanceMap truth = DistanceMap::build(grid).value();
   const double largest = truth.maxDistance();
   ASSERT_GT(largest, 3.0);
   const std::string message = buildError(makeInput(grid, NavGraphKind::Simple, AlertSettings{largest, 1.0}));

@@ -59,7 +59,7 @@ const sgrl::Grid& benchmarkMap() {
 void BM_FullBuild(benchmark::State& state) {
   const sgrl::Grid& grid = benchmarkMap();
   for (auto _ : state) {
-    sgrl::DistanceMap map(grid);
+    sgrl::DistanceMap map = sgrl::DistanceMap::build(grid).value();
     benchmark::DoNotOptimize(map.squaredCellDistances().data());
   }
   state.counters["cells"] = static_cast<double>(grid.cellCount());
@@ -72,9 +72,9 @@ BENCHMARK(BM_FullBuild)->Unit(benchmark::kMillisecond);
 // The same transform into an existing map's storage (no allocation, no page faults).
 void BM_FullRebuildInPlace(benchmark::State& state) {
   const sgrl::Grid& grid = benchmarkMap();
-  sgrl::DistanceMap map(grid);
+  sgrl::DistanceMap map = sgrl::DistanceMap::build(grid).value();
   for (auto _ : state) {
-    map.rebuild(grid);
+    if (!map.rebuild(grid).ok()) state.SkipWithError("the benchmark map is too large for a distance map");
     benchmark::DoNotOptimize(map.squaredCellDistances().data());
   }
   state.counters["blocked_fraction"] = static_cast<double>(grid.blockedCount()) / static_cast<double>(grid.cellCount());
@@ -108,10 +108,10 @@ sgrl::Cell placement(const sgrl::DistanceMap& map, Placement where) {
 // Median CPU time of an in-place full rebuild (the cheaper of the two full builds).
 double fullRebuildSeconds(const sgrl::Grid& grid) {
   std::vector<double> runs;
-  sgrl::DistanceMap map(grid);
+  sgrl::DistanceMap map = sgrl::DistanceMap::build(grid).value();
   for (int i = 0; i < 7; ++i) {
     const auto start = cpuNow();
-    map.rebuild(grid);
+    if (!map.rebuild(grid).ok()) return 0.0;  // cannot fail: build above took the same grid
     benchmark::DoNotOptimize(map.squaredCellDistances().data());
     runs.push_back(cpuNow() - start);
   }
@@ -121,7 +121,7 @@ double fullRebuildSeconds(const sgrl::Grid& grid) {
 
 void BM_Obstacle3x3AppearsAndDisappears(benchmark::State& state) {
   const sgrl::Grid& grid = benchmarkMap();
-  sgrl::DistanceMap map(grid);
+  sgrl::DistanceMap map = sgrl::DistanceMap::build(grid).value();
   const sgrl::Cell centre = placement(map, static_cast<Placement>(state.range(0)));
   const double clearance = std::sqrt(static_cast<double>(map.squaredCellDistance(centre.x, centre.y)));
   const sgrl::CellRect block{centre.x - 1, centre.y - 1, centre.x + 2, centre.y + 2};

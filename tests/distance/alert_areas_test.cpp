@@ -16,7 +16,7 @@ TEST(AlertAreas, MatchBruteForceForManyRadii) {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     const double cellSize = seed % 2 ? 0.05 : 1.0;
     const Grid grid = randomGrid(37, 29, 0.03 * static_cast<double>(seed), seed, cellSize);
-    const DistanceMap map(grid);  // one map serves every radius
+    const DistanceMap map = DistanceMap::build(grid).value();  // one map serves every radius
     const auto squared = bruteForceSquared(grid, true);
     for (double radius : {0.1, 0.3, 0.75, 2.0})
       for (double safety : {0.0, 0.45, 0.9, 3.3}) {
@@ -46,7 +46,7 @@ TEST(AlertAreas, DistanceEqualToThresholdIsNotAlert) {
   // 0.3 + 0.9 = 1.2 m = exactly 24 cells of 0.05 m, which binary doubles do not hit exactly.
   Grid grid(60, 3, 0.05);
   grid.setBlocked(0, 1);
-  const DistanceMap map(grid, false);
+  const DistanceMap map = DistanceMap::build(grid, false).value();
   const AlertSettings settings{0.3, 0.9};
   EXPECT_TRUE(isAlertCell(map, 23, 1, settings));
   EXPECT_FALSE(isAlertCell(map, 24, 1, settings));
@@ -57,17 +57,17 @@ TEST(AlertAreas, DistanceEqualToThresholdIsNotAlert) {
 }
 
 TEST(AlertAreas, NoObstacleMeansNoAlert) {
-  const DistanceMap map(Grid(5, 5), false);
+  const DistanceMap map = DistanceMap::build(Grid(5, 5), false).value();
   EXPECT_EQ(alertCellCount(map, AlertSettings{100.0, 100.0}), 0u);
   EXPECT_EQ(planningGrid(map, AlertSettings{}).blockedCount(), 0u);
 }
 
 TEST(AlertAreas, FollowIncrementalUpdates) {
-  DistanceMap map(randomGrid(40, 30, 0.02, 3, 0.1));
+  DistanceMap map = DistanceMap::build(randomGrid(40, 30, 0.02, 3, 0.1)).value();
   const AlertSettings settings{0.2, 0.15};
   map.setBlocked({18, 13, 21, 16});
   map.setFree({0, 0, 5, 5});
-  const DistanceMap rebuilt(map.grid());
+  const DistanceMap rebuilt = DistanceMap::build(map.grid()).value();
   EXPECT_EQ(planningGrid(map, settings), planningGrid(rebuilt, settings));
   EXPECT_EQ(alertCellCount(map, settings), alertCellCount(rebuilt, settings));
 }

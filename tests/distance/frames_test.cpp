@@ -30,7 +30,7 @@ TEST(DistanceMapFrames, BottomLeftObstacleIsAtRowZero) {
   const Cell obstacle = grid.worldToCell(Vec2{2.1, -0.9});  // just inside the bottom-left corner
   ASSERT_EQ(obstacle, (Cell{0, 0}));
   grid.setBlocked(obstacle.x, obstacle.y);
-  const DistanceMap map(grid, false);
+  const DistanceMap map = DistanceMap::build(grid, false).value();
   EXPECT_EQ(map.squaredCellDistance(0, 0), 0);
   EXPECT_EQ(map.squaredCellDistance(0, 1), 1);
   EXPECT_EQ(map.squaredCellDistance(0, 8), 64);  // top-left is the far end of the column
@@ -46,10 +46,10 @@ TEST(DistanceMapFrames, SymmetricUnderFlipsAndTranspose) {
     const Grid grid = randomGrid(23 + static_cast<int>(seed), 17, 0.04 * static_cast<double>(seed % 5), seed);
     const int w = grid.width(), h = grid.height();
     for (bool outside : {true, false}) {
-      const DistanceMap original(grid, outside);
-      const DistanceMap flippedY(remapped(grid, w, h, [&](int x, int y) { return Cell{x, h - 1 - y}; }), outside);
-      const DistanceMap flippedX(remapped(grid, w, h, [&](int x, int y) { return Cell{w - 1 - x, y}; }), outside);
-      const DistanceMap transposed(remapped(grid, h, w, [&](int x, int y) { return Cell{y, x}; }), outside);
+      const DistanceMap original = DistanceMap::build(grid, outside).value();
+      const DistanceMap flippedY = DistanceMap::build(remapped(grid, w, h, [&](int x, int y) { return Cell{x, h - 1 - y}; }), outside).value();
+      const DistanceMap flippedX = DistanceMap::build(remapped(grid, w, h, [&](int x, int y) { return Cell{w - 1 - x, y}; }), outside).value();
+      const DistanceMap transposed = DistanceMap::build(remapped(grid, h, w, [&](int x, int y) { return Cell{y, x}; }), outside).value();
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
           const std::int32_t want = original.squaredCellDistance(x, y);
@@ -64,8 +64,8 @@ TEST(DistanceMapFrames, SymmetricUnderFlipsAndTranspose) {
 TEST(DistanceMapFrames, IncrementalUpdatesCommuteWithFlipping) {
   const Grid grid = randomGrid(30, 21, 0.05, 9);
   const int w = grid.width(), h = grid.height();
-  DistanceMap original(grid);
-  DistanceMap flipped(remapped(grid, w, h, [&](int x, int y) { return Cell{x, h - 1 - y}; }));
+  DistanceMap original = DistanceMap::build(grid).value();
+  DistanceMap flipped = DistanceMap::build(remapped(grid, w, h, [&](int x, int y) { return Cell{x, h - 1 - y}; })).value();
   const CellRect rects[] = {{4, 2, 7, 5}, {0, 0, 1, 1}, {12, 15, 20, 17}, {4, 2, 7, 5}};
   bool block = true;
   for (const CellRect& r : rects) {

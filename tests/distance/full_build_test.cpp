@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <stdexcept>
+#include <string>
 
 #include "distance_test_support.h"
 #include "sgrl/distance_map.h"
@@ -15,7 +15,7 @@ using test::firstMismatch;
 using test::randomGrid;
 
 void expectMatchesBruteForce(const Grid& grid, bool outsideIsBlocked) {
-  const DistanceMap map(grid, outsideIsBlocked);
+  const DistanceMap map = DistanceMap::build(grid, outsideIsBlocked).value();
   const auto expected = bruteForceSquared(grid, outsideIsBlocked);
   const long long mismatch = firstMismatch(map, expected);
   ASSERT_EQ(mismatch, -1) << grid.width() << "x" << grid.height() << " outside=" << outsideIsBlocked
@@ -41,7 +41,7 @@ TEST(DistanceMapFullBuild, MatchesBruteForceOnRandomMaps) {
 TEST(DistanceMapFullBuild, EmptyMapIsDistanceToTheBorder) {
   const Grid grid(23, 14);
   expectMatchesBruteForce(grid, true);
-  const DistanceMap map(grid);
+  const DistanceMap map = DistanceMap::build(grid).value();
   // Cell (0, 7) is one cell from column -1; cell (11, 6) is 7 rows from row -1, 8
   // from row 14 and 12 columns from either side.
   EXPECT_EQ(map.squaredCellDistance(0, 7), 1);
@@ -49,7 +49,7 @@ TEST(DistanceMapFullBuild, EmptyMapIsDistanceToTheBorder) {
 }
 
 TEST(DistanceMapFullBuild, NoObstacleAtAllWhenOutsideIsFree) {
-  const DistanceMap map(Grid(6, 4), false);
+  const DistanceMap map = DistanceMap::build(Grid(6, 4), false).value();
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 6; ++x) {
       EXPECT_EQ(map.squaredCellDistance(x, y), DistanceMap::kNoObstacle);
@@ -62,14 +62,14 @@ TEST(DistanceMapFullBuild, FullyBlockedMapIsZero) {
   Grid grid(13, 7);
   grid.setBlocked(CellRect{0, 0, 13, 7});
   for (bool outside : {true, false}) {
-    const DistanceMap map(grid, outside);
+    const DistanceMap map = DistanceMap::build(grid, outside).value();
     for (std::int32_t value : map.squaredCellDistances()) EXPECT_EQ(value, 0);
     EXPECT_EQ(map.maxDistance(), 0.0);
   }
 }
 
 TEST(DistanceMapFullBuild, ZeroSizedMap) {
-  const DistanceMap map(Grid(0, 0));
+  const DistanceMap map = DistanceMap::build(Grid(0, 0)).value();
   EXPECT_EQ(map.width(), 0);
   EXPECT_EQ(map.maxDistance(), 0.0);
   EXPECT_EQ(map.squaredCellDistance(0, 0), 0);  // outside counts as blocked
@@ -77,7 +77,7 @@ TEST(DistanceMapFullBuild, ZeroSizedMap) {
 
 TEST(DistanceMapFullBuild, WorldUnitsScaleWithCellSize) {
   const Grid grid = randomGrid(19, 13, 0.05, 77, 0.05);
-  const DistanceMap map(grid);
+  const DistanceMap map = DistanceMap::build(grid).value();
   const auto expected = bruteForceSquared(grid, true);
   double largest = 0.0;
   for (int y = 0; y < grid.height(); ++y)
@@ -93,13 +93,28 @@ TEST(DistanceMapFullBuild, WorldUnitsScaleWithCellSize) {
 TEST(DistanceMapFullBuild, WorldDistanceBetweenCellCentres) {
   Grid grid(10, 8, 0.25, Vec2{-3.0, 2.0});
   grid.setBlocked(2, 3);
-  const DistanceMap map(grid, false);
+  const DistanceMap map = DistanceMap::build(grid, false).value();
   const Vec2 a = grid.cellCenter(7, 6), b = grid.cellCenter(2, 3);
   EXPECT_NEAR(map.distance(7, 6), std::hypot(a.x - b.x, a.y - b.y), 1e-12);
 }
 
 TEST(DistanceMapFullBuild, RejectsOversizedGrid) {
-  EXPECT_THROW(DistanceMap(Grid(DistanceMap::kMaxSide + 1, 1)), std::invalid_argument);
+  const Result<DistanceMap> built = DistanceMap::build(Grid(DistanceMap::kMaxSide + 1, 1));
+  ASSERT_FALSE(built.ok());
+  EXPECT_EQ(built.code(), ErrorCode::BadArgument);
+  EXPECT_NE(built.message().find(std::to_string(DistanceMap::kMaxSide + 1) + " x 1 cells"), std::string::npos)
+      << built.message();
+  EXPECT_NE(built.message().find(std::to_string(DistanceMap::kMaxSide)), std::string::npos) << built.message();
+  EXPECT_NE(built.message().find("downsample"), std::string::npos) << built.message();
+}
+
+TEST(DistanceMapFullBuild, RebuildRejectsOversizedGridAndKeepsTheMap) {
+  DistanceMap map = DistanceMap::build(Grid(4, 3)).value();
+  const Status rebuilt = map.rebuild(Grid(1, DistanceMap::kMaxSide + 1));
+  ASSERT_FALSE(rebuilt.ok());
+  EXPECT_EQ(rebuilt.code(), ErrorCode::BadArgument);
+  EXPECT_EQ(map.width(), 4);
+  EXPECT_EQ(map.height(), 3);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ using test::firstMismatch;
 using test::randomGrid;
 
 ::testing::AssertionResult equalsFullRebuild(const DistanceMap& map) {
-  const DistanceMap rebuilt(map.grid(), map.outsideIsBlocked());
+  const DistanceMap rebuilt = DistanceMap::build(map.grid(), map.outsideIsBlocked()).value();
   for (int y = 0; y < map.height(); ++y)
     for (int x = 0; x < map.width(); ++x)
       if (map.squaredCellDistance(x, y) != rebuilt.squaredCellDistance(x, y))
@@ -43,7 +43,7 @@ CellRect randomRect(std::mt19937_64& rng, int width, int height) {
 
 void runRandomSequence(const Grid& start, bool outside, std::uint64_t seed, int steps) {
   std::mt19937_64 rng(seed);
-  DistanceMap map(start, outside);
+  DistanceMap map = DistanceMap::build(start, outside).value();
   std::bernoulli_distribution block(0.5);
   for (int step = 0; step < steps; ++step) {
     const CellRect rect = randomRect(rng, start.width(), start.height());
@@ -70,7 +70,7 @@ TEST(DistanceMapIncremental, RandomSequencesEqualFullRebuild) {
 
 TEST(DistanceMapIncremental, ToggleTheSameCellsRepeatedly) {
   for (bool outside : {true, false}) {
-    DistanceMap map(randomGrid(29, 23, 0.05, 5), outside);
+    DistanceMap map = DistanceMap::build(randomGrid(29, 23, 0.05, 5), outside).value();
     const CellRect rects[] = {{10, 10, 11, 11}, {9, 9, 12, 12}, {0, 0, 3, 3}, {26, 20, 29, 23}, {14, 0, 15, 23}};
     for (int round = 0; round < 6; ++round)
       for (const CellRect& rect : rects) {
@@ -88,7 +88,7 @@ TEST(DistanceMapIncremental, SparseObstaclesStressExactness) {
   std::mt19937_64 rng(42);
   for (int trial = 0; trial < 40; ++trial) {
     const int width = 36, height = 30;
-    DistanceMap map(Grid(width, height), trial % 2 == 0);
+    DistanceMap map = DistanceMap::build(Grid(width, height), trial % 2 == 0).value();
     std::uniform_int_distribution<int> px(0, width - 1), py(0, height - 1);
     for (int step = 0; step < 25; ++step) {
       const CellRect cell{px(rng), py(rng), 0, 0};
@@ -111,10 +111,10 @@ TEST(DistanceMapIncremental, SparseLargerMapsEqualFullRebuild) {
 }
 
 TEST(DistanceMapIncremental, RebuildIntoOtherShapesThenUpdate) {
-  DistanceMap map(randomGrid(20, 10, 0.1, 1));
+  DistanceMap map = DistanceMap::build(randomGrid(20, 10, 0.1, 1)).value();
   map.setFree({0, 0, 20, 10});
   for (const auto& [width, height] : {std::pair{10, 20}, std::pair{25, 4}, std::pair{25, 4}, std::pair{3, 30}}) {
-    map.rebuild(randomGrid(width, height, 0.1, static_cast<std::uint64_t>(width * 100 + height)));
+    ASSERT_TRUE(map.rebuild(randomGrid(width, height, 0.1, static_cast<std::uint64_t>(width * 100 + height))).ok());
     ASSERT_TRUE(equalsFullRebuild(map));
     map.setBlocked({1, 1, 3, 3});
     ASSERT_TRUE(equalsFullRebuild(map));
@@ -124,7 +124,7 @@ TEST(DistanceMapIncremental, RebuildIntoOtherShapesThenUpdate) {
 }
 
 TEST(DistanceMapIncremental, EditsReachTheGrid) {
-  DistanceMap map(Grid(8, 6));
+  DistanceMap map = DistanceMap::build(Grid(8, 6)).value();
   map.setBlocked({2, 1, 4, 3});
   EXPECT_TRUE(map.grid().blocked(2, 1));
   EXPECT_TRUE(map.grid().blocked(3, 2));
@@ -142,7 +142,7 @@ TEST(DistanceMapIncremental, EditsReachTheGrid) {
 
 TEST(DistanceMapIncremental, StatsShowALocalUpdate) {
   Grid grid(200, 200);
-  DistanceMap map(grid);
+  DistanceMap map = DistanceMap::build(grid).value();
   map.setBlocked({100, 100, 103, 103});
   const DistanceUpdateStats blocked = map.lastUpdateStats();
   EXPECT_GT(blocked.changedCells, 9u);

@@ -169,14 +169,20 @@ TEST(Basis, RejectsInvalidSpecs) {
 }
 
 TEST(Basis, NamesRoundTrip) {
-  BasisKind kind{};
-  EXPECT_TRUE(parseBasisKind(basisKindName(BasisKind::Polynomial), kind));
-  EXPECT_FALSE(parseBasisKind("rbf", kind));
+  const Result<BasisKind> kind = parseBasisKind(basisKindName(BasisKind::Polynomial));
+  ASSERT_TRUE(kind.ok());
+  EXPECT_EQ(*kind, BasisKind::Polynomial);
+  const Result<BasisKind> unknown = parseBasisKind("rbf");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.code(), ErrorCode::BadArgument);
+  EXPECT_EQ(unknown.message(), "unknown basis kind \"rbf\"; expected \"polynomial\"");
   for (ExtraFeature f : {ExtraFeature::PreviousActionLeft, ExtraFeature::PreviousActionRight}) {
-    ExtraFeature parsed{};
-    ASSERT_TRUE(parseExtraFeature(extraFeatureName(f), parsed));
-    EXPECT_EQ(parsed, f);
+    const Result<ExtraFeature> parsed = parseExtraFeature(extraFeatureName(f));
+    ASSERT_TRUE(parsed.ok());
+    EXPECT_EQ(*parsed, f);
   }
+  EXPECT_EQ(parseExtraFeature("previous_action").message(),
+            "unknown extra feature \"previous_action\"; expected \"previous_action_left\" or \"previous_action_right\"");
 }
 
 }  // namespace

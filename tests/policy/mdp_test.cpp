@@ -170,14 +170,18 @@ TEST(Arbitration, Tolerances) {
 }
 
 TEST(MdpNames, RoundTrip) {
-  MdpKind kind{};
-  ASSERT_TRUE(parseMdpKind("oa", kind));
-  EXPECT_EQ(kind, MdpKind::ObstacleAvoiding);
+  const Result<MdpKind> kind = parseMdpKind("oa");
+  ASSERT_TRUE(kind.ok());
+  EXPECT_EQ(*kind, MdpKind::ObstacleAvoiding);
   EXPECT_STREQ(mdpKindName(MdpKind::SubgoalApproaching), "sa");
-  EXPECT_FALSE(parseMdpKind("SA", kind));
-  OaRewardKind reward{};
-  ASSERT_TRUE(parseOaRewardKind("comparative", reward));
-  EXPECT_EQ(reward, OaRewardKind::ComparativeValue);
+  const Result<MdpKind> upperCase = parseMdpKind("SA");
+  ASSERT_FALSE(upperCase.ok());
+  EXPECT_EQ(upperCase.code(), ErrorCode::BadArgument);
+  EXPECT_EQ(upperCase.message(), "unknown MDP kind \"SA\"; expected \"sa\" or \"oa\"");
+  const Result<OaRewardKind> reward = parseOaRewardKind("comparative");
+  ASSERT_TRUE(reward.ok());
+  EXPECT_EQ(*reward, OaRewardKind::ComparativeValue);
+  EXPECT_EQ(parseOaRewardKind("dense").message(), "unknown OA reward kind \"dense\"; expected \"concise\" or \"comparative\"");
   EXPECT_STREQ(oaRewardKindName(OaRewardKind::Concise), "concise");
 }
 

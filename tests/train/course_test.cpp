@@ -60,7 +60,7 @@ TEST(Course, BoxesStandOnEveryLongSegmentAndThePlanDoesNotKnowThem) {
 
   // The plan was made on the office alone: same planning grid as without boxes, and
   // every box stands on cells that grid calls free (the plan would drive through them).
-  EXPECT_EQ(course->planningGrid(), planningGrid(DistanceMap(map), AlertSettings{}));
+  EXPECT_EQ(course->planningGrid(), planningGrid(DistanceMap::build(map).value(), AlertSettings{}));
   const PhysicsScene bare(map);
   const RobotSettings robot;
   for (Vec2 box : course->boxes()) {

@@ -153,12 +153,15 @@ TEST(LspiChainWalk, RandomFirstPolicyIsSeeded) {
   // The seed does not matter for the first-action policy.
   EXPECT_EQ(firstSolve(InitialPolicy::FirstAction, 5), firstSolve(InitialPolicy::FirstAction, 6));
 
-  InitialPolicy parsed{};
-  EXPECT_TRUE(parseInitialPolicy("random", parsed));
-  EXPECT_EQ(parsed, InitialPolicy::UniformRandom);
-  EXPECT_TRUE(parseInitialPolicy("first", parsed));
-  EXPECT_EQ(parsed, InitialPolicy::FirstAction);
-  EXPECT_FALSE(parseInitialPolicy("Random", parsed));
+  const Result<InitialPolicy> random = parseInitialPolicy("random");
+  ASSERT_TRUE(random.ok());
+  EXPECT_EQ(*random, InitialPolicy::UniformRandom);
+  const Result<InitialPolicy> first = parseInitialPolicy("first");
+  ASSERT_TRUE(first.ok());
+  EXPECT_EQ(*first, InitialPolicy::FirstAction);
+  const Result<InitialPolicy> upperCase = parseInitialPolicy("Random");
+  ASSERT_FALSE(upperCase.ok());
+  EXPECT_NE(upperCase.message().find("expected \"first\" or \"random\""), std::string::npos) << upperCase.message();
 }
 
 TEST(LspiChainWalk, UnsampledActionIsSingularWithoutRidgeAndSolvableWithIt) {

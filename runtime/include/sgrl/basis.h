@@ -70,9 +70,10 @@ enum class ExtraFeature {
 /// Stable names used in policy files: "polynomial"; "previous_action_left", "previous_action_right".
 const char* basisKindName(BasisKind kind);
 const char* extraFeatureName(ExtraFeature feature);
-/// Inverse of the names above; false if the name is unknown.
-bool parseBasisKind(const std::string& name, BasisKind& out);
-bool parseExtraFeature(const std::string& name, ExtraFeature& out);
+/// Inverse of the names above; an unknown name fails (BadArgument) with a message that
+/// lists the accepted ones (callers prefix the file and field it came from).
+Result<BasisKind> parseBasisKind(const std::string& name);
+Result<ExtraFeature> parseExtraFeature(const std::string& name);
 
 /// Everything needed to rebuild a state basis (stored in policy files).
 struct BasisSpec {

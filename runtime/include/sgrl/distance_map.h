@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "sgrl/grid.h"
+#include "sgrl/result.h"
 
 namespace sgrl {
 
@@ -34,15 +35,17 @@ class DistanceMap {
   /// Largest supported width or height in cells (keeps squared distances in int32).
   static constexpr int kMaxSide = 32000;
 
+  /// An empty map (0 x 0 cells); fill it with rebuild.
   DistanceMap() = default;
   /// Full exact Euclidean distance transform of grid, O(width * height).
+  /// grid: any size up to kMaxSide cells a side (an empty grid gives an empty map).
   /// outsideIsBlocked: cells outside the map count as blocked (conventions 3 default); when
   /// false only the grid's own blocked cells are obstacles.
-  /// Throws std::invalid_argument if width or height exceeds kMaxSide.
-  explicit DistanceMap(const Grid& grid, bool outsideIsBlocked = true);
-  /// Full build again for grid (any size), reusing this map's storage: no allocation
-  /// when the size is unchanged. Same result and exceptions as the constructor.
-  void rebuild(const Grid& grid, bool outsideIsBlocked = true);
+  /// Fails (ErrorCode::BadArgument) if width or height exceeds kMaxSide.
+  static Result<DistanceMap> build(const Grid& grid, bool outsideIsBlocked = true);
+  /// Full build again for grid, reusing this map's storage: no allocation when the size
+  /// is unchanged. Same result and limits as build; on failure the map is left unchanged.
+  Status rebuild(const Grid& grid, bool outsideIsBlocked = true);
 
   /// The occupancy the map currently reflects (including incremental updates).
   const Grid& grid() const { return grid_; }
@@ -66,7 +69,7 @@ class DistanceMap {
 
   /// Incremental updates (dynamic brushfire, exact Euclidean): mark every cell of rect
   /// (clipped to the map) blocked / free and recompute only the cells whose distance
-  /// can change. Afterwards the map equals DistanceMap(grid(), outsideIsBlocked()).
+  /// can change. Afterwards the map equals DistanceMap::build(grid(), outsideIsBlocked()).
   /// No heap allocation after the first few updates.
   void setBlocked(CellRect rect);
   void setFree(CellRect rect);

@@ -24,6 +24,7 @@
 #include <string>
 
 #include "sgrl/basis.h"
+#include "sgrl/result.h"
 #include "sgrl/span.h"
 
 namespace sgrl {
@@ -33,9 +34,10 @@ enum class MdpKind {
   SubgoalApproaching,  ///< "sa"
   ObstacleAvoiding,    ///< "oa"
 };
-/// "sa" / "oa" (policy files); parseMdpKind returns false for other names.
+/// "sa" / "oa" (policy files); parseMdpKind fails (BadArgument) for other names, and the
+/// message lists the accepted ones (callers prefix the file or option it came from).
 const char* mdpKindName(MdpKind kind);
-bool parseMdpKind(const std::string& name, MdpKind& out);
+Result<MdpKind> parseMdpKind(const std::string& name);
 
 /// Number of raw inputs of each MDP's state: SA 2, OA 6.
 inline constexpr int kSaInputCount = 2;
@@ -75,9 +77,10 @@ enum class OaRewardKind {
   Concise,           ///< collisionReward on collision, else 0
   ComparativeValue,  ///< paper Table 2 (see oaComparativeReward)
 };
-/// "concise" / "comparative"; parse returns false for other names.
+/// "concise" / "comparative"; parseOaRewardKind fails (BadArgument) for other names,
+/// listing the accepted ones.
 const char* oaRewardKindName(OaRewardKind kind);
-bool parseOaRewardKind(const std::string& name, OaRewardKind& out);
+Result<OaRewardKind> parseOaRewardKind(const std::string& name);
 
 struct OaSettings {
   double maxRange = 5.0;                       ///< D_max: sensor range and normaliser, world units, > 0

@@ -68,9 +68,6 @@ Result<NavAsset> NavAsset::build(NavAssetInput input, const std::function<void(N
   };
   const Grid& grid = input.grid;
   if (grid.width() <= 0 || grid.height() <= 0) return Error{"NavAssetInput.grid has no cells"};
-  if (grid.width() > DistanceMap::kMaxSide || grid.height() > DistanceMap::kMaxSide)
-    return Error{"NavAssetInput.grid of " + std::to_string(grid.width()) + " x " + std::to_string(grid.height()) +
-                 " cells exceeds " + std::to_string(DistanceMap::kMaxSide) + " cells a side; down-sample the map"};
   if (!std::isfinite(grid.cellSize()) || grid.cellSize() <= 0.0 || !std::isfinite(grid.origin().x) ||
       !std::isfinite(grid.origin().y))
     return Error{"NavAssetInput.grid needs a finite cell size > 0 and a finite origin"};
@@ -88,7 +85,9 @@ Result<NavAsset> NavAsset::build(NavAssetInput input, const std::function<void(N
   NavAsset asset;
   asset.grid_ = std::move(input.grid);
   report(NavBuildStage::DistanceMap);
-  asset.distanceMap_ = DistanceMap(asset.grid_);
+  Result<DistanceMap> distanceMap = DistanceMap::build(asset.grid_);
+  if (!distanceMap) return Error{"NavAssetInput.grid: " + distanceMap.message(), distanceMap.code()};
+  asset.distanceMap_ = std::move(distanceMap).value();
   report(NavBuildStage::AlertAreas);
   asset.alert_ = input.alert;
   asset.planning_ = sgrl::planningGrid(asset.distanceMap_, asset.alert_);

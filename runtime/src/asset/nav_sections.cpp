@@ -64,8 +64,9 @@ bool readDistances(ByteReader& in, const Grid& grid, DistanceMap& out) {
   // clearance than the map has would put planned paths against the walls, and no cheap
   // check short of the transform itself rules that out. The stored copy serves readers
   // that map the file in place.
-  DistanceMap map(grid, outside == 1);
-  const std::vector<std::int32_t>& exact = map.squaredCellDistances();
+  Result<DistanceMap> map = DistanceMap::build(grid, outside == 1);
+  if (!map) return in.fail("squared_distances", map.message());
+  const std::vector<std::int32_t>& exact = map->squaredCellDistances();
   for (std::size_t i = 0; i < exact.size(); ++i)
     if (exact[i] != squared[i]) {
       const std::size_t width = static_cast<std::size_t>(grid.width());
@@ -74,7 +75,7 @@ bool readDistances(ByteReader& in, const Grid& grid, DistanceMap& out) {
                                               std::to_string(squared[i]) + " but its exact squared distance is " +
                                               std::to_string(exact[i]));
     }
-  out = std::move(map);
+  out = std::move(map).value();
   return true;
 }
 

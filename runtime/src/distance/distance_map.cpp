@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 #include "distance/parabola_envelope.h"
@@ -22,13 +21,19 @@ namespace sgrl {
 using distance_detail::kNoColumnSite;
 using distance_detail::ParabolaEnvelope;
 
-DistanceMap::DistanceMap(const Grid& grid, bool outsideIsBlocked) { rebuild(grid, outsideIsBlocked); }
+Result<DistanceMap> DistanceMap::build(const Grid& grid, bool outsideIsBlocked) {
+  DistanceMap map;
+  if (Status built = map.rebuild(grid, outsideIsBlocked); !built) return built.error();
+  return map;
+}
 
-void DistanceMap::rebuild(const Grid& grid, bool outsideIsBlocked) {
+Status DistanceMap::rebuild(const Grid& grid, bool outsideIsBlocked) {
+  // Larger sides would overflow the int16 column distances and int32 squared distances.
   if (grid.width() > kMaxSide || grid.height() > kMaxSide)
-    throw std::invalid_argument("DistanceMap: grid of " + std::to_string(grid.width()) + " x " +
-                                std::to_string(grid.height()) + " cells exceeds the supported " +
-                                std::to_string(kMaxSide) + " cells per side; downsample the map");
+    return Error{"distance map: the grid of " + std::to_string(grid.width()) + " x " + std::to_string(grid.height()) +
+                     " cells exceeds the limit of " + std::to_string(kMaxSide) +
+                     " cells a side (DistanceMap::kMaxSide); downsample the map or split it into smaller levels",
+                 ErrorCode::BadArgument};
   grid_ = grid;
   outsideIsBlocked_ = outsideIsBlocked;
   stats_ = {};
@@ -43,6 +48,7 @@ void DistanceMap::rebuild(const Grid& grid, bool outsideIsBlocked) {
   if (spanMin_.size() != static_cast<std::size_t>(grid_.height()) || stamp_.size() != cells) stamp_.clear();
   buildColumnDistances();
   buildAllRows();
+  return Status::success();
 }
 
 namespace {

@@ -1,8 +1,9 @@
 #include "sgrl/grid.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
+
+#include "sgrl/detail/assert.h"
 
 namespace sgrl {
 
@@ -12,7 +13,7 @@ Grid::Grid(int width, int height, double cellSize, Vec2 origin)
       cellSize_(cellSize),
       origin_(origin),
       blocked_(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_), 0) {
-  assert(cellSize > 0.0);
+  SGRL_ASSERT(cellSize > 0.0);
 }
 
 Result<Grid> Grid::fromCells(int width, int height, double cellSize, Vec2 origin, std::vector<std::uint8_t> cells) {

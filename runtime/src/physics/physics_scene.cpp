@@ -5,12 +5,12 @@
 #include <box2d/box2d.h>
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <string>
 #include <utility>
 
 #include "physics/shape_validation.h"
+#include "sgrl/detail/assert.h"
 
 namespace sgrl {
 
@@ -362,8 +362,8 @@ double PhysicsScene::rayDistance(Vec2 from, Vec2 direction, double maxDistance, 
 
 void PhysicsScene::castFan(Vec2 from, Span<const Vec2> directions, double maxDistance, BodyId ignore,
                            Span<double> distances, FanCastMethod method) const {
-  assert(directions.size() == distances.size());
-  assert(maxDistance > 0.0);
+  SGRL_ASSERT(directions.size() == distances.size());
+  SGRL_ASSERT(maxDistance > 0.0);
   const b2Body* ignoredBody = impl_->bodyToIgnore(ignore);
   const b2Vec2 p1 = toB2(from);
 
@@ -421,7 +421,7 @@ void PhysicsScene::castFan(Vec2 from, Span<const Vec2> directions, double maxDis
 }
 
 std::optional<DiskContact> PhysicsScene::diskOverlap(Vec2 centre, double radius, BodyId ignore) const {
-  assert(radius > 0.0);
+  SGRL_ASSERT(radius > 0.0);
   const b2Vec2 c = toB2(centre);
   const auto r = static_cast<float>(radius);
   DiskOverlapFinder finder(c, r, impl_->bodyToIgnore(ignore));

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <cassert>
 #include <cmath>
 #include <map>
 #include <string>
+
+#include "sgrl/detail/assert.h"
 
 namespace sgrl {
 namespace {
@@ -50,22 +51,19 @@ const char* extraFeatureName(ExtraFeature feature) {
   return "unknown";
 }
 
-bool parseBasisKind(const std::string& name, BasisKind& out) {
-  if (name == basisKindName(BasisKind::Polynomial)) {
-    out = BasisKind::Polynomial;
-    return true;
-  }
-  return false;
+Result<BasisKind> parseBasisKind(const std::string& name) {
+  if (name == basisKindName(BasisKind::Polynomial)) return BasisKind::Polynomial;
+  return Error{"unknown basis kind \"" + name + "\"; expected \"" + basisKindName(BasisKind::Polynomial) + "\"",
+               ErrorCode::BadArgument};
 }
 
-bool parseExtraFeature(const std::string& name, ExtraFeature& out) {
-  for (ExtraFeature f : {ExtraFeature::PreviousActionLeft, ExtraFeature::PreviousActionRight}) {
-    if (name == extraFeatureName(f)) {
-      out = f;
-      return true;
-    }
-  }
-  return false;
+Result<ExtraFeature> parseExtraFeature(const std::string& name) {
+  for (ExtraFeature feature : {ExtraFeature::PreviousActionLeft, ExtraFeature::PreviousActionRight})
+    if (name == extraFeatureName(feature)) return feature;
+  return Error{"unknown extra feature \"" + name + "\"; expected \"" +
+                   extraFeatureName(ExtraFeature::PreviousActionLeft) + "\" or \"" +
+                   extraFeatureName(ExtraFeature::PreviousActionRight) + "\"",
+               ErrorCode::BadArgument};
 }
 
 std::size_t monomialCount(int inputCount, int order) {
@@ -114,7 +112,7 @@ Result<Basis> Basis::create(BasisSpec spec) {
 
   Basis basis;
   const std::vector<std::vector<int>> monomials = gradedMonomials(n, spec.order);
-  assert(monomials.size() == terms);
+  SGRL_ASSERT(monomials.size() == terms);
   std::map<std::vector<int>, int> indexOf;
   basis.parent_.resize(terms, -1);
   basis.variable_.resize(terms, -1);
@@ -129,7 +127,9 @@ Result<Basis> Basis::create(BasisSpec spec) {
     const int v = static_cast<int>(std::find_if(e.begin(), e.end(), [](int x) { return x > 0; }) - e.begin());
     std::vector<int> p = e;
     --p[static_cast<std::size_t>(v)];
-    basis.parent_[t] = indexOf.at(p);
+    const auto parent = indexOf.find(p);
+    SGRL_ASSERT(parent != indexOf.end());  // graded order: the lower-degree parent came first
+    basis.parent_[t] = parent->second;
     basis.variable_[t] = v;
   }
   basis.spec_ = std::move(spec);
@@ -137,17 +137,17 @@ Result<Basis> Basis::create(BasisSpec spec) {
 }
 
 Span<const int> Basis::exponents(std::size_t t) const {
-  assert(t < monomialTermCount());
+  SGRL_ASSERT(t < monomialTermCount());
   return Span<const int>(exponents_).subspan(t * inputCount(), inputCount());
 }
 
 void Basis::normalise(Span<const double> raw, Span<double> out) const {
-  assert(raw.size() == inputCount() && out.size() == inputCount());
+  SGRL_ASSERT(raw.size() == inputCount() && out.size() == inputCount());
   for (std::size_t i = 0; i < spec_.inputs.size(); ++i) out[i] = spec_.inputs[i].apply(raw[i]);
 }
 
 void Basis::evaluateNormalised(Span<const double> x, int previousAction, Span<double> out) const {
-  assert(x.size() == inputCount() && out.size() == stateFeatureCount());
+  SGRL_ASSERT(x.size() == inputCount() && out.size() == stateFeatureCount());
   const std::size_t terms = parent_.size();
   if (terms == 0) return;
   out[0] = 1.0;
@@ -171,7 +171,7 @@ void Basis::evaluate(Span<const double> raw, int previousAction, Span<double> ou
 void Basis::evaluateStateAction(Span<const double> raw, int previousAction, int action,
                                 int actionCount, Span<double> out) const {
   const std::size_t k = stateFeatureCount();
-  assert(action >= 0 && action < actionCount && out.size() == k * static_cast<std::size_t>(actionCount));
+  SGRL_ASSERT(action >= 0 && action < actionCount && out.size() == k * static_cast<std::size_t>(actionCount));
   std::fill(out.begin(), out.end(), 0.0);
   if (action < 0 || action >= actionCount) return;
   evaluate(raw, previousAction, out.subspan(static_cast<std::size_t>(action) * k, k));

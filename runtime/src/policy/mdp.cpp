@@ -1,9 +1,10 @@
 #include "sgrl/mdp.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <numbers>
+
+#include "sgrl/detail/assert.h"
 
 namespace sgrl {
 namespace {
@@ -31,11 +32,12 @@ const char* mdpKindName(MdpKind kind) {
   return kind == MdpKind::SubgoalApproaching ? "sa" : "oa";
 }
 
-bool parseMdpKind(const std::string& name, MdpKind& out) {
-  if (name == "sa") out = MdpKind::SubgoalApproaching;
-  else if (name == "oa") out = MdpKind::ObstacleAvoiding;
-  else return false;
-  return true;
+Result<MdpKind> parseMdpKind(const std::string& name) {
+  for (MdpKind kind : {MdpKind::SubgoalApproaching, MdpKind::ObstacleAvoiding})
+    if (name == mdpKindName(kind)) return kind;
+  return Error{"unknown MDP kind \"" + name + "\"; expected \"" + mdpKindName(MdpKind::SubgoalApproaching) +
+                   "\" or \"" + mdpKindName(MdpKind::ObstacleAvoiding) + "\"",
+               ErrorCode::BadArgument};
 }
 
 double signedAngleTo(double heading, double dx, double dy) {
@@ -71,11 +73,12 @@ const char* oaRewardKindName(OaRewardKind kind) {
   return kind == OaRewardKind::Concise ? "concise" : "comparative";
 }
 
-bool parseOaRewardKind(const std::string& name, OaRewardKind& out) {
-  if (name == "concise") out = OaRewardKind::Concise;
-  else if (name == "comparative") out = OaRewardKind::ComparativeValue;
-  else return false;
-  return true;
+Result<OaRewardKind> parseOaRewardKind(const std::string& name) {
+  for (OaRewardKind kind : {OaRewardKind::Concise, OaRewardKind::ComparativeValue})
+    if (name == oaRewardKindName(kind)) return kind;
+  return Error{"unknown OA reward kind \"" + name + "\"; expected \"" + oaRewardKindName(OaRewardKind::Concise) +
+                   "\" or \"" + oaRewardKindName(OaRewardKind::ComparativeValue) + "\"",
+               ErrorCode::BadArgument};
 }
 
 OaSettings OaSettings::defaults(OaRewardKind reward) {
@@ -93,7 +96,7 @@ OaSettings OaSettings::paper(OaRewardKind reward) {
 }
 
 std::array<double, kOaInputCount> oaBasisInputs(Span<const double> readings, const OaSettings& settings) {
-  assert(readings.size() == kOaInputCount);
+  SGRL_ASSERT(readings.size() == kOaInputCount);
   const InputNormalisation input = oaReadingInput(settings);
   std::array<double, kOaInputCount> x{};
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = input.apply(readings[i]);
@@ -101,7 +104,7 @@ std::array<double, kOaInputCount> oaBasisInputs(Span<const double> readings, con
 }
 
 double oaComparativeReward(Span<const double> readings, const OaSettings& settings) {
-  assert(readings.size() == kOaInputCount);
+  SGRL_ASSERT(readings.size() == kOaInputCount);
   const std::array<double, 3> left = sortedSide(readings, 0);
   const std::array<double, 3> right = sortedSide(readings, 3);
   const double sMin = std::min(left[0], right[0]);
@@ -146,7 +149,7 @@ BasisSpec oaBasisSpec(const OaSettings& settings, int order) {
 }
 
 MdpKind chooseMdp(Span<const double> readings, const ArbitrationSettings& settings) {
-  assert(readings.size() == kOaInputCount);
+  SGRL_ASSERT(readings.size() == kOaInputCount);
   const double sMin = *std::min_element(readings.begin(), readings.end());
   return sMin < settings.safeDistance ? MdpKind::ObstacleAvoiding : MdpKind::SubgoalApproaching;
 }

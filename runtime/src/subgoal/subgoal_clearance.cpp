@@ -1,8 +1,9 @@
 #include "sgrl/subgoal_clearance.h"
 
-#include <cassert>
 #include <cstdlib>
 #include <vector>
+
+#include "sgrl/detail/assert.h"
 
 namespace sgrl {
 
@@ -16,7 +17,7 @@ bool isSubgoalCell(const Grid& grid, int x, int y) {
 }
 
 SubgoalClearance::SubgoalClearance(const Grid& grid) : width_(grid.width()), height_(grid.height()) {
-  assert(width_ <= kMaxSide && height_ <= kMaxSide);
+  SGRL_ASSERT(width_ <= kMaxSide && height_ <= kMaxSide);
   const std::size_t w = static_cast<std::size_t>(width_), h = static_cast<std::size_t>(height_);
   clearances_.assign(w * h, Clearances{{0, 0, 0, 0}, kFreeCell});
   if (w == 0 || h == 0) return;
