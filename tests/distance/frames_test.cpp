@@ -46,10 +46,11 @@ TEST(DistanceMapFrames, SymmetricUnderFlipsAndTranspose) {
     const Grid grid = randomGrid(23 + static_cast<int>(seed), 17, 0.04 * static_cast<double>(seed % 5), seed);
     const int w = grid.width(), h = grid.height();
     for (bool outside : {true, false}) {
-      const DistanceMap original = DistanceMap::build(grid, outside).value();
-      const DistanceMap flippedY = DistanceMap::build(remapped(grid, w, h, [&](int x, int y) { return Cell{x, h - 1 - y}; }), outside).value();
-      const DistanceMap flippedX = DistanceMap::build(remapped(grid, w, h, [&](int x, int y) { return Cell{w - 1 - x, y}; }), outside).value();
-      const DistanceMap transposed = DistanceMap::build(remapped(grid, h, w, [&](int x, int y) { return Cell{y, x}; }), outside).value();
+      const auto mapOf = [&](const Grid& g) { return DistanceMap::build(g, outside).value(); };
+      const DistanceMap original = mapOf(grid);
+      const DistanceMap flippedY = mapOf(remapped(grid, w, h, [&](int x, int y) { return Cell{x, h - 1 - y}; }));
+      const DistanceMap flippedX = mapOf(remapped(grid, w, h, [&](int x, int y) { return Cell{w - 1 - x, y}; }));
+      const DistanceMap transposed = mapOf(remapped(grid, h, w, [&](int x, int y) { return Cell{y, x}; }));
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
           const std::int32_t want = original.squaredCellDistance(x, y);
@@ -65,7 +66,8 @@ TEST(DistanceMapFrames, IncrementalUpdatesCommuteWithFlipping) {
   const Grid grid = randomGrid(30, 21, 0.05, 9);
   const int w = grid.width(), h = grid.height();
   DistanceMap original = DistanceMap::build(grid).value();
-  DistanceMap flipped = DistanceMap::build(remapped(grid, w, h, [&](int x, int y) { return Cell{x, h - 1 - y}; })).value();
+  DistanceMap flipped =
+      DistanceMap::build(remapped(grid, w, h, [&](int x, int y) { return Cell{x, h - 1 - y}; })).value();
   const CellRect rects[] = {{4, 2, 7, 5}, {0, 0, 1, 1}, {12, 15, 20, 17}, {4, 2, 7, 5}};
   bool block = true;
   for (const CellRect& r : rects) {

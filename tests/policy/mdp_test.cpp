@@ -181,7 +181,8 @@ TEST(MdpNames, RoundTrip) {
   const Result<OaRewardKind> reward = parseOaRewardKind("comparative");
   ASSERT_TRUE(reward.ok());
   EXPECT_EQ(*reward, OaRewardKind::ComparativeValue);
-  EXPECT_EQ(parseOaRewardKind("dense").message(), "unknown OA reward kind \"dense\"; expected \"concise\" or \"comparative\"");
+  EXPECT_EQ(parseOaRewardKind("dense").message(),
+            "unknown OA reward kind \"dense\"; expected \"concise\" or \"comparative\"");
   EXPECT_STREQ(oaRewardKindName(OaRewardKind::Concise), "concise");
 }
 
