@@ -146,7 +146,9 @@ int run(const StudyCommandOptions& options) {
     if (!trained) return badInput(trained.message());
     Result<Policy> defaultSa = sa ? Result<Policy>(*sa) : tools::trainDefaultSaPolicy(settings.saSeed);
     if (!defaultSa) return badInput(defaultSa.message());
-    const tools::CourseRun run = course->run(*defaultSa, &trained->policy, true);
+    const Result<tools::CourseRun> ran = course->run(*defaultSa, &trained->policy, true);
+    if (!ran) return badInput(ran.message());
+    const tools::CourseRun& run = *ran;
     if (Status written = tools::writeCourseRunPng(*course, run, options.png); !written)
       return badInput(written.message());
     report["png"] = options.png;

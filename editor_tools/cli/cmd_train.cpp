@@ -71,7 +71,9 @@ int renderCourse(const TrainCommandOptions& options, const tools::ResolvedTraini
     }
     sa = &*ownSa;
   }
-  const tools::CourseRun run = course->run(*sa, oa, true);
+  const Result<tools::CourseRun> ran = course->run(*sa, oa, true);
+  if (!ran) return badInput(ran.message());
+  const tools::CourseRun& run = *ran;
   if (Status written = tools::writeCourseRunPng(*course, run, options.coursePng); !written)
     return badInput(written.message());
   report["course"] = {{"success", run.success},

@@ -44,7 +44,9 @@ bool segmentsIntersect(Vec2 p0, Vec2 p1, Vec2 q0, Vec2 q1) {
 
 Result<Course> Course::build(const Grid& office, const CourseSettings& settings) {
   if (Status s = settings.robot.validate(); !s) return Error{s.message()};
-  if (Status s = settings.sensors.validate(); !s) return Error{s.message()};
+  Result<RangeSensors> sensors = RangeSensors::create(settings.sensors);
+  if (!sensors) return Error{"course: " + sensors.message()};
+  if (Status s = settings.arbitration.validate(); !s) return Error{"course: " + s.message()};
   Course course;
   course.settings_ = settings;
   course.map_ = office;
@@ -65,7 +67,7 @@ Result<Course> Course::build(const Grid& office, const CourseSettings& settings)
     Result<BodyId> box = course.scene_->addObstacle(BoxShape{half, half}, Placement{centre, 0.0});
     if (!box) return Error{"course: " + box.message()};
   }
-  course.sensors_ = std::make_unique<RangeSensors>(settings.sensors);
+  course.sensors_ = std::make_unique<RangeSensors>(std::move(*sensors));
 
   const Vec2 first = course.waypoints_.size() > 1 ? course.waypoints_[1] : course.waypoints_[0];
   const Vec2 origin = course.waypoints_[0];
@@ -75,10 +77,12 @@ Result<Course> Course::build(const Grid& office, const CourseSettings& settings)
   return course;
 }
 
-CourseRun Course::run(const Policy& sa, const Policy* oa, bool recordTrajectory) const {
+Result<CourseRun> Course::run(const Policy& sa, const Policy* oa, bool recordTrajectory) const {
   std::vector<Vec2> subgoals(waypoints_.begin() + 1, waypoints_.end());
-  LocalPlanner planner(*scene_, *sensors_, settings_.robot, sa, oa, std::move(subgoals), start_,
-                       settings_.arbitration);
+  Result<LocalPlanner> created = LocalPlanner::create(*scene_, *sensors_, settings_.robot, sa, oa, std::move(subgoals),
+                                                      start_, settings_.arbitration);
+  if (!created) return Error{"course: " + created.message()};
+  LocalPlanner& planner = *created;
   CourseRun run;
   if (recordTrajectory) run.trajectory.push_back({start_.x, start_.y});
   const double dt = settings_.robot.decisionInterval;

@@ -89,8 +89,9 @@ class Course {
   RobotPose startPose() const { return start_; }
   double timeLimit() const { return timeLimit_; }
 
-  /// Drives the course with sa and oa (null: SA only).
-  CourseRun run(const Policy& sa, const Policy* oa, bool recordTrajectory = false) const;
+  /// Drives the course with sa and oa (null: SA only). Errors: the policies do not fit
+  /// the course's sensors and settings (LocalPlanner::create names the mismatch).
+  Result<CourseRun> run(const Policy& sa, const Policy* oa, bool recordTrajectory = false) const;
 
  private:
   CourseSettings settings_;

@@ -53,8 +53,9 @@ Status SampleSet::add(std::span<const double> stateFeatures, int action, double 
   return {};
 }
 
-Status SampleSet::addRaw(const Basis& basis, std::span<const double> state, int statePreviousAction, int action,
-                         double reward, std::span<const double> nextState, int nextPreviousAction, bool terminal) {
+Status SampleSet::addRaw(const Basis& basis, std::span<const double> state, std::optional<Action> statePreviousAction,
+                         int action, double reward, std::span<const double> nextState,
+                         std::optional<Action> nextPreviousAction, bool terminal) {
   if (basis.stateFeatureCount() != k_) {
     return Error{"basis has " + std::to_string(basis.stateFeatureCount()) + " state features, the sample set " +
                  std::to_string(k_)};

@@ -35,9 +35,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
+#include "sgrl/action.h"
 #include "sgrl/basis.h"
 #include "sgrl/result.h"
 
@@ -55,9 +57,11 @@ class SampleSet {
   Status add(std::span<const double> stateFeatures, int action, double reward,
              std::span<const double> nextFeatures, bool terminal);
   /// Adds one transition from raw states, evaluating basis (k must equal
-  /// basis.stateFeatureCount()). For the OA basis, the previous action of s' is a.
-  Status addRaw(const Basis& basis, std::span<const double> state, int statePreviousAction, int action,
-                double reward, std::span<const double> nextState, int nextPreviousAction, bool terminal);
+  /// basis.stateFeatureCount()). The previous actions feed the basis' previous-action
+  /// features (std::nullopt: none); for the OA basis, the previous action of s' is a.
+  Status addRaw(const Basis& basis, std::span<const double> state, std::optional<Action> statePreviousAction,
+                int action, double reward, std::span<const double> nextState,
+                std::optional<Action> nextPreviousAction, bool terminal);
 
   std::size_t size() const { return actions_.size(); }
   std::size_t stateFeatureCount() const { return k_; }

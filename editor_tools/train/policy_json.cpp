@@ -16,8 +16,6 @@ namespace {
 
 using nlohmann::json;
 
-const char* const kActionNames[] = {"forward", "left", "right"};
-
 // Field access that turns every mismatch into "<source>: field '<path>' ..." errors.
 class Reader {
  public:
@@ -188,8 +186,9 @@ nlohmann::ordered_json policyToJson(const Policy& policy, const TrainingInfo* tr
   for (ExtraFeature f : spec.extras) extras.push_back(extraFeatureName(f));
   ordered actions = ordered::array();
   ordered weights = ordered::array();
-  for (int a = 0; a < policy.actionCount(); ++a) {
-    actions.push_back(a < 3 ? kActionNames[a] : "action" + std::to_string(a));
+  for (int i = 0; i < policy.actionCount(); ++i) {  // none for an empty policy
+    const Action a = actionFromIndex(i);
+    actions.push_back(std::string(actionName(a)));
     const std::span<const double> block = policy.actionWeights(a);
     weights.push_back(ordered(std::vector<double>(block.begin(), block.end())));
   }
@@ -273,13 +272,15 @@ Result<PolicyFile> policyFromJson(const json& document, const std::string& sourc
   }
 
   POLICY_JSON_MEMBER(actions, document, "actions", "actions");
-  if (!actions->is_array() || actions->size() != 3) {
+  if (!actions->is_array() || actions->size() != kAllActions.size()) {
     return reader.fail("actions", "must be [\"forward\", \"left\", \"right\"]");
   }
-  for (std::size_t a = 0; a < 3; ++a) {
-    if (!(*actions)[a].is_string() || (*actions)[a].get<std::string>() != kActionNames[a]) {
-      return reader.fail("actions[" + std::to_string(a) + "]", std::string("must be \"") + kActionNames[a] +
-                                                               "\" (actions are forward, left, right in this order)");
+  for (Action action : kAllActions) {
+    const auto a = static_cast<std::size_t>(actionIndex(action));
+    const std::string name(actionName(action));
+    if (!(*actions)[a].is_string() || (*actions)[a].get<std::string>() != name) {
+      return reader.fail("actions[" + std::to_string(a) + "]",
+                         "must be \"" + name + "\" (actions are forward, left, right in this order)");
     }
   }
   POLICY_JSON_MEMBER(weightsField, document, "weights", "weights");

@@ -36,7 +36,7 @@ class EpisodeDraws {
     return std::nullopt;
   }
 
-  int action() { return std::uniform_int_distribution<int>(0, kActionCount - 1)(rng_); }
+  Action action() { return actionFromIndex(std::uniform_int_distribution<int>(0, kActionCount - 1)(rng_)); }
 
   /// A subgoal 2-10 units from pose, inside the map and not in a blocked cell.
   std::optional<Vec2> subgoal(const Grid& map, const PhysicsScene& scene, const RobotPose& pose) {
@@ -102,6 +102,7 @@ Status SamplingSettings::validate() const {
     return Error{"sampling: max episode decisions = " + std::to_string(maxEpisodeDecisions) + "; give >= 1"};
   if (Status s = robot.validate(); !s) return s;
   if (Status s = sensors.validate(); !s) return s;
+  if (Status s = arbitration.validate(); !s) return s;
   return {};
 }
 
@@ -110,7 +111,8 @@ Result<OaSamples> sampleOa(std::span<const Grid> maps, const SamplingSettings& s
   if (Status s = settings.validate(); !s) return Error{s.message()};
   if (maps.empty()) return Error{"sampling: no training map"};
   const std::vector<PhysicsScene> scenes = buildScenes(maps);
-  const RangeSensors sensors(settings.sensors);
+  const Result<RangeSensors> sensors = RangeSensors::create(settings.sensors);
+  if (!sensors) return sensors.error();
   EpisodeDraws draws(settings, seed);
   const PhysicsScene* current = &scenes[0];
 
@@ -119,7 +121,8 @@ Result<OaSamples> sampleOa(std::span<const Grid> maps, const SamplingSettings& s
   bool inEpisode = false;
   RobotPose pose;
   SensorReadings readings{};
-  int previousAction = 0, action = 0, holdLeft = 0, decisions = 0;
+  Action previousAction = Action::Forward, action = Action::Forward;
+  int holdLeft = 0, decisions = 0;
   while (out.transitions.size() < settings.sampleCount) {
     if (!inEpisode) {
       current = &scenes[out.stats.episodes % scenes.size()];
@@ -127,7 +130,7 @@ Result<OaSamples> sampleOa(std::span<const Grid> maps, const SamplingSettings& s
       if (!start) return noStartPose(settings);
       pose = *start;
       previousAction = draws.action();
-      readings = sensors.read(*current, pose);
+      readings = sensors->read(*current, pose);
       holdLeft = 0;
       decisions = 0;
       inEpisode = true;
@@ -138,14 +141,14 @@ Result<OaSamples> sampleOa(std::span<const Grid> maps, const SamplingSettings& s
       holdLeft = settings.decisionsPerAction;
     }
     const PhysicsScene& scene = *current;
-    const DecisionResult motion = runDecision(scene, pose, actionFromIndex(action), settings.robot);
+    const DecisionResult motion = runDecision(scene, pose, action, settings.robot);
     OaTransition t;
     t.state = readings;
     t.previousAction = previousAction;
     t.action = action;
-    t.next = sensors.read(scene, motion.pose);
+    t.next = sensors->read(scene, motion.pose);
     t.terminal = motion.collided();
-    t.reward = oaReward(t.next, t.terminal, action, previousAction, settings.oa);
+    t.reward = oaReward(t.next, t.terminal, action, previousAction, settings.oa, settings.arbitration);
     t.episode = static_cast<std::uint32_t>(out.stats.episodes - 1);
     t.from = pose;
     t.to = motion.pose;
@@ -180,7 +183,8 @@ Result<SaSamples> sampleSa(std::span<const Grid> maps, const SamplingSettings& s
   bool inEpisode = false;
   RobotPose pose;
   Vec2 goal;
-  int action = 0, holdLeft = 0, decisions = 0;
+  Action action = Action::Forward;
+  int holdLeft = 0, decisions = 0;
   const auto distanceTo = [&](const RobotPose& p) { return std::hypot(goal.x - p.x, goal.y - p.y); };
   const auto angleTo = [&](const RobotPose& p) { return signedAngleTo(p.theta, goal.x - p.x, goal.y - p.y); };
   while (out.transitions.size() < settings.sampleCount) {
@@ -205,7 +209,7 @@ Result<SaSamples> sampleSa(std::span<const Grid> maps, const SamplingSettings& s
       action = draws.action();
       holdLeft = settings.decisionsPerAction;
     }
-    const DecisionResult motion = runDecision(scenes[current], pose, actionFromIndex(action), settings.robot);
+    const DecisionResult motion = runDecision(scenes[current], pose, action, settings.robot);
     SaTransition t;
     t.distance = distanceTo(pose);
     t.angle = angleTo(pose);
@@ -258,7 +262,9 @@ Result<SampleSet> toSampleSet(const Basis& basis, const std::vector<OaTransition
   SampleSet set(basis.stateFeatureCount(), kActionCount);
   set.reserve(transitions.size());
   for (const OaTransition& t : transitions) {
-    if (Status s = set.addRaw(basis, t.state, t.previousAction, t.action, t.reward, t.next, t.action, t.terminal); !s)
+    if (Status s = set.addRaw(basis, t.state, t.previousAction, actionIndex(t.action), t.reward, t.next, t.action,
+                              t.terminal);
+        !s)
       return Error{s.message()};
   }
   return set;
@@ -271,7 +277,7 @@ Result<SampleSet> toSampleSet(const Basis& basis, const std::vector<SaTransition
   for (const SaTransition& t : transitions) {
     const double state[] = {t.distance, t.angle};
     const double next[] = {t.nextDistance, t.nextAngle};
-    if (Status s = set.addRaw(basis, state, action_index::kNone, t.action, t.reward, next, action_index::kNone,
+    if (Status s = set.addRaw(basis, state, std::nullopt, actionIndex(t.action), t.reward, next, std::nullopt,
                               t.terminal);
         !s)
       return Error{s.message()};

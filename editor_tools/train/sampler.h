@@ -52,6 +52,8 @@ struct SamplingSettings {
   SensorSettings sensors;
   SaSettings sa;
   OaSettings oa;
+  /// D_sa of the comparative OA reward: the zone the policy will act in (the planner's arbitration).
+  ArbitrationSettings arbitration;
   /// Ok, or an error naming the first bad field.
   Status validate() const;
 };
@@ -61,8 +63,8 @@ enum class EpisodeEnd : std::uint8_t { None, Collision, LeftMap, SubgoalReached,
 
 struct OaTransition {
   SensorReadings state{};      ///< S1..S6 of s, world units
-  int previousAction = 0;      ///< action before s (action_index)
-  int action = 0;              ///< a
+  Action previousAction = Action::Forward;  ///< action before s (drawn at an episode start)
+  Action action = Action::Forward;          ///< a
   double reward = 0.0;
   SensorReadings next{};       ///< S1..S6 of s' (its previous action is `action`)
   bool terminal = false;       ///< collision or left the map
@@ -75,7 +77,7 @@ struct OaTransition {
 struct SaTransition {
   double distance = 0.0;       ///< d_g of s, world units
   double angle = 0.0;          ///< a_g of s, radians, positive = subgoal on the left
-  int action = 0;
+  Action action = Action::Forward;
   double reward = 0.0;
   double nextDistance = 0.0;   ///< d_g of s' (to the same subgoal)
   double nextAngle = 0.0;

@@ -37,7 +37,9 @@ Result<StudyResult> runStudy(const Course& course, const StudySettings& settings
 
   StudyResult result;
   result.trainings = settings.trainings;
-  result.saOnly = course.run(*sa, nullptr);
+  Result<CourseRun> saOnly = course.run(*sa, nullptr);
+  if (!saOnly) return Error{saOnly.message()};
+  result.saOnly = std::move(*saOnly);
   result.saOnlySuccess = result.saOnly.success;
 
   const auto n = static_cast<std::size_t>(settings.trainings);
@@ -66,7 +68,12 @@ Result<StudyResult> runStudy(const Course& course, const StudySettings& settings
       out.finalWeightChange = trained->lspi.finalWeightChange;
       out.trainingSeconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - trainingStart).count();
-      out.run = course.run(*sa, &trained->policy);
+      Result<CourseRun> run = course.run(*sa, &trained->policy);
+      if (!run) {
+        errors[i] = run.message();
+        continue;
+      }
+      out.run = std::move(*run);
       if (progress) {
         const std::lock_guard lock(progressMutex);
         progress(++done, settings.trainings);

@@ -86,8 +86,8 @@ TEST(NavAssetPolicies, LoadedPoliciesEqualThePolicyFilesAndActTheSame) {
   int saActions[3] = {0, 0, 0};
   for (int i = 0; i < 4000; ++i) {
     const double state[2] = {distance(rng), angle(rng)};
-    const int a = saLoaded.greedyAction(state);
-    ASSERT_EQ(a, saFile->policy.greedyAction(state)) << "SA state " << state[0] << ", " << state[1];
+    const int a = actionIndex(saLoaded.greedyAction(state).value());
+    ASSERT_EQ(a, actionIndex(saFile->policy.greedyAction(state).value())) << "SA state " << state[0] << ", " << state[1];
     ASSERT_TRUE(a >= 0 && a < 3);
     ++saActions[a];
   }
@@ -95,9 +95,11 @@ TEST(NavAssetPolicies, LoadedPoliciesEqualThePolicyFilesAndActTheSame) {
   for (int i = 0; i < 4000; ++i) {
     double readings[6];
     for (double& r : readings) r = reading(rng);
-    const int prev = previous(rng);
-    const int a = oaLoaded.greedyAction(readings, prev);
-    ASSERT_EQ(a, oaFile->policy.greedyAction(readings, prev)) << "OA state " << i;
+    const int prevIndex = previous(rng);  // -1: no previous action
+    const std::optional<Action> prev =
+        prevIndex < 0 ? std::nullopt : std::optional<Action>(actionFromIndex(prevIndex));
+    const int a = actionIndex(oaLoaded.greedyAction(readings, prev).value());
+    ASSERT_EQ(a, actionIndex(oaFile->policy.greedyAction(readings, prev).value())) << "OA state " << i;
     ASSERT_TRUE(a >= 0 && a < 3);
     ++oaActions[a];
   }

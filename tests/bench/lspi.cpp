@@ -11,10 +11,12 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <random>
 
 #include "sgrl/mdp.h"
 #include "sgrl/policy.h"
+#include "sgrl/sensors.h"
 #include "train/lspi.h"
 
 namespace {
@@ -22,36 +24,37 @@ namespace {
 using sgrl::tools::SampleSet;
 
 SampleSet syntheticOaSamples(const sgrl::OaSettings& oa, std::size_t count, std::uint64_t seed) {
-  const sgrl::Result<sgrl::Basis> basis = sgrl::Basis::create(sgrl::oaBasisSpec(oa));
+  const sgrl::Result<sgrl::Basis> basis = sgrl::Basis::create(sgrl::oaBasisSpec(sgrl::SensorSettings{}, oa));
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> reading(0.35, oa.maxRange);
+  const double maxRange = sgrl::SensorSettings{}.range;
+  std::uniform_real_distribution<double> reading(0.35, maxRange);
   std::uniform_int_distribution<int> actionDist(0, 2);
   std::normal_distribution<double> noise(0.0, 0.05);
-  SampleSet samples(basis->stateFeatureCount(), sgrl::action_index::kCount);
+  SampleSet samples(basis->stateFeatureCount(), sgrl::kActionCount);
   samples.reserve(count);
   std::array<double, 6> s{};
   std::generate(s.begin(), s.end(), [&] { return reading(rng); });
-  int previous = sgrl::action_index::kNone;
-  int action = actionDist(rng);
+  std::optional<sgrl::Action> previous;
+  sgrl::Action action = sgrl::actionFromIndex(actionDist(rng));
   for (std::size_t i = 0; i < count; ++i) {
-    if (i % 2 == 0) action = actionDist(rng);  // a new random action every two decisions
+    if (i % 2 == 0) action = sgrl::actionFromIndex(actionDist(rng));  // a new random action every two decisions
     std::array<double, 6> next = s;
     for (std::size_t j = 0; j < 6; ++j) {
       // Forward closes in on the front sensors; turning rotates the view towards one side.
       const double front = (j == 2 || j == 3) ? -0.25 : -0.1;
-      const double turn = action == sgrl::action_index::kLeft ? (j < 3 ? -0.15 : 0.15)
-                          : action == sgrl::action_index::kRight ? (j < 3 ? 0.15 : -0.15) : 0.0;
-      next[j] = std::clamp(s[j] + front + turn + noise(rng), 0.05, oa.maxRange);
+      const double turn = action == sgrl::Action::Left ? (j < 3 ? -0.15 : 0.15)
+                          : action == sgrl::Action::Right ? (j < 3 ? 0.15 : -0.15) : 0.0;
+      next[j] = std::clamp(s[j] + front + turn + noise(rng), 0.05, maxRange);
     }
     const bool collided = *std::min_element(next.begin(), next.end()) < 0.3;
     const double r = sgrl::oaReward(next, collided, action, previous, oa);
-    const sgrl::Status added = samples.addRaw(*basis, s, previous, action, r, next, action, collided);
+    const sgrl::Status added = samples.addRaw(*basis, s, previous, sgrl::actionIndex(action), r, next, action, collided);
     benchmark::DoNotOptimize(added.ok());
     previous = action;
     s = next;
     if (collided) {
       std::generate(s.begin(), s.end(), [&] { return reading(rng); });
-      previous = sgrl::action_index::kNone;
+      previous = std::nullopt;
     }
   }
   return samples;
@@ -126,12 +129,12 @@ sgrl::Policy randomPolicy(sgrl::MdpKind mdp, const sgrl::BasisSpec& spec) {
 }
 
 void BM_PolicyGreedyOa(benchmark::State& state) {
-  const sgrl::Policy policy = randomPolicy(sgrl::MdpKind::ObstacleAvoiding, sgrl::oaBasisSpec());
+  const sgrl::Policy policy = randomPolicy(sgrl::MdpKind::ObstacleAvoiding, sgrl::oaBasisSpec(sgrl::SensorSettings{}));
   std::array<double, 6> readings{1.2, 3.4, 5.0, 0.8, 2.2, 4.1};
-  int previous = 0;
+  std::optional<sgrl::Action> previous = sgrl::Action::Forward;
   for (auto _ : state) {
     readings[0] = readings[0] > 4.9 ? 0.4 : readings[0] + 0.01;  // vary the input
-    previous = policy.greedyAction(readings, previous);
+    previous = policy.greedyAction(readings, previous).value();
     benchmark::DoNotOptimize(previous);
   }
 }

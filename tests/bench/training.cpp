@@ -64,7 +64,7 @@ void BM_CourseRun(benchmark::State& state) {
   const Result<TrainingOutcome> oa = trainPolicy(randomMap(), "random", settings, 0);
   std::size_t decisions = 0;
   for (auto _ : state) {
-    const CourseRun run = course->run(*sa, &oa->policy);
+    const CourseRun run = course->run(*sa, &oa->policy).value();
     decisions = run.decisions;
   }
   state.counters["decisions"] = static_cast<double>(decisions);

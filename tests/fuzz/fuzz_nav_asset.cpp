@@ -69,8 +69,11 @@ void checkUsable(const NavAsset& asset, const std::string& source) {
   check(oa.mdp() == MdpKind::ObstacleAvoiding && oa.actionCount() == 3, "the OA policy is not a 3-action OA policy");
   const double saState[2] = {2.5, -0.7};
   const double oaState[6] = {0.4, 1.0, 2.5, 0.2, 3.0, 5.0};
-  const int a = sa.greedyAction(saState);
-  const int b = oa.greedyAction(oaState, 1);
+  const Result<Action> saAction = sa.greedyAction(saState);
+  const Result<Action> oaAction = oa.greedyAction(oaState, Action::Left);
+  check(saAction.ok() && oaAction.ok(), "an accepted policy refuses a state of its input count");
+  const int a = actionIndex(*saAction);
+  const int b = actionIndex(*oaAction);
   check(a >= 0 && a < 3 && b >= 0 && b < 3, "greedy action out of range");
   for (double weight : oa.weights()) check(std::isfinite(weight), "an accepted policy holds a non-finite weight");
 

@@ -31,8 +31,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (double w : policy.weights()) check(std::isfinite(w), "an accepted policy holds a non-finite weight");
 
   const std::vector<double> raw(wantedInputs, 0.5);
-  const int action = policy.greedyAction(raw);
-  check(action >= 0 && action < policy.actionCount(), "greedy action out of range");
+  const sgrl::Result<sgrl::Action> action = policy.greedyAction(raw);
+  check(action.ok(), "an accepted policy refuses a state of its input count");
+  check(sgrl::actionIndex(*action) >= 0 && sgrl::actionIndex(*action) < policy.actionCount(),
+        "greedy action out of range");
 
   const sgrl::tools::TrainingInfo* training = result->training ? &*result->training : nullptr;
   const std::string written = sgrl::tools::policyToJson(policy, training).dump();

@@ -7,6 +7,7 @@
 
 #include "sgrl/basis.h"
 #include "sgrl/mdp.h"
+#include "sgrl/sensors.h"
 
 namespace sgrl {
 namespace {
@@ -37,9 +38,9 @@ TEST(Basis, TermCountsMatchThePaperSetups) {
   EXPECT_EQ(monomialCount(2, 4), 15u);
   EXPECT_EQ(monomialCount(6, 3), 84u);
   EXPECT_EQ(Basis::create(saBasisSpec())->stateFeatureCount(), 15u);
-  EXPECT_EQ(Basis::create(oaBasisSpec())->stateFeatureCount(), 86u);
-  EXPECT_EQ(Basis::create(oaBasisSpec())->monomialTermCount(), 84u);
-  EXPECT_EQ(Basis::create(oaBasisSpec(OaSettings::paper()))->stateFeatureCount(), 84u);
+  EXPECT_EQ(Basis::create(oaBasisSpec(SensorSettings{}))->stateFeatureCount(), 86u);
+  EXPECT_EQ(Basis::create(oaBasisSpec(SensorSettings{}))->monomialTermCount(), 84u);
+  EXPECT_EQ(Basis::create(oaBasisSpec(SensorSettings{}, OaSettings::paper()))->stateFeatureCount(), 84u);
 }
 
 TEST(Basis, EnumeratesEveryMonomialExactlyOnce) {
@@ -89,7 +90,7 @@ TEST(Basis, MonomialValuesMatchBruteForce) {
     std::vector<double> phi(basis->stateFeatureCount());
     for (int trial = 0; trial < 50; ++trial) {
       for (double& v : x) v = u(rng);
-      basis->evaluate(x, action_index::kNone, phi);
+      basis->evaluate(x, std::nullopt, phi);
       for (std::size_t t = 0; t < basis->monomialTermCount(); ++t) {
         double expected = 1.0;
         const std::span<const int> e = basis->exponents(t);
@@ -107,24 +108,24 @@ TEST(Basis, NormalisesAndClampsEachInput) {
   const Result<Basis> basis = Basis::create(spec);
   std::vector<double> phi(3);
   const double inside[] = {4.0, -1.0};
-  basis->evaluate(inside, action_index::kNone, phi);
+  basis->evaluate(inside, std::nullopt, phi);
   EXPECT_DOUBLE_EQ(phi[1], 0.4);
   EXPECT_DOUBLE_EQ(phi[2], -0.5);
   const double outside[] = {25.0, -7.0};
-  basis->evaluate(outside, action_index::kNone, phi);
+  basis->evaluate(outside, std::nullopt, phi);
   EXPECT_DOUBLE_EQ(phi[1], 1.0);
   EXPECT_DOUBLE_EQ(phi[2], -1.0);
 }
 
 TEST(Basis, StateActionFeaturesSitInTheActionBlockOnly) {
-  const Result<Basis> basis = Basis::create(oaBasisSpec());
+  const Result<Basis> basis = Basis::create(oaBasisSpec(SensorSettings{}));
   const std::size_t k = basis->stateFeatureCount();
   const double readings[] = {0.7, 1.9, 5.0, 3.3, 0.4, 2.5};
   std::vector<double> phiS(k);
-  basis->evaluate(readings, action_index::kLeft, phiS);
+  basis->evaluate(readings, Action::Left, phiS);
   for (int a = 0; a < 3; ++a) {
     std::vector<double> phi(3 * k, -99.0);
-    basis->evaluateStateAction(readings, action_index::kLeft, a, 3, phi);
+    basis->evaluateStateAction(readings, Action::Left, a, 3, phi);
     for (int b = 0; b < 3; ++b) {
       for (std::size_t j = 0; j < k; ++j) {
         const double expected = b == a ? phiS[j] : 0.0;
@@ -135,18 +136,18 @@ TEST(Basis, StateActionFeaturesSitInTheActionBlockOnly) {
 }
 
 TEST(Basis, PreviousActionIndicatorsFollowTheMonomials) {
-  const Result<Basis> basis = Basis::create(oaBasisSpec());
+  const Result<Basis> basis = Basis::create(oaBasisSpec(SensorSettings{}));
   const double readings[] = {1, 2, 3, 4, 5, 1};
   std::vector<double> phi(86);
   const struct {
-    int previous;
+    std::optional<Action> previous;
     double left, right;
-  } cases[] = {{action_index::kLeft, 1, 0}, {action_index::kRight, 0, 1}, {action_index::kForward, 0, 0},
-               {action_index::kNone, 0, 0}};
+  } cases[] = {{Action::Left, 1, 0}, {Action::Right, 0, 1}, {Action::Forward, 0, 0}, {std::nullopt, 0, 0}};
   for (const auto& c : cases) {
     basis->evaluate(readings, c.previous, phi);
-    EXPECT_EQ(phi[84], c.left) << "previous " << c.previous;
-    EXPECT_EQ(phi[85], c.right) << "previous " << c.previous;
+    const int previous = c.previous ? actionIndex(*c.previous) : -1;
+    EXPECT_EQ(phi[84], c.left) << "previous " << previous;
+    EXPECT_EQ(phi[85], c.right) << "previous " << previous;
   }
 }
 

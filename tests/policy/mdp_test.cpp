@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "sgrl/mdp.h"
+#include "sgrl/sensors.h"
 
 namespace sgrl {
 namespace {
@@ -56,7 +57,7 @@ TEST(SaMdp, SignedAngleIsPositiveOnTheLeft) {
 
 TEST(OaMdp, BasisInputsAreReadingsOverRange) {
   const double readings[] = {5.0, 2.5, 0.1, 6.0, 1.0, 4.0};
-  const auto x = oaBasisInputs(readings);
+  const auto x = oaBasisInputs(readings, SensorSettings{});
   EXPECT_DOUBLE_EQ(x[0], 1.0);
   EXPECT_DOUBLE_EQ(x[1], 0.5);
   EXPECT_DOUBLE_EQ(x[2], 0.02);
@@ -107,43 +108,44 @@ TEST(OaMdp, ComparativeRewardConditionsAreCheckedInOrder) {
   // Parameters are honoured.
   OaSettings s;
   s.comparativeScale = 0.5;
-  s.safeDistance = 2.0;
+  ArbitrationSettings zone;  // the home of D_sa
+  zone.safeDistance = 2.0;
   s.brakeDistance = 0.2;
   const double r3[] = {2.5, 0.3, 4.0, 1.2, 5.0, 3.0};
-  EXPECT_DOUBLE_EQ(oaComparativeReward(r3, s), table2(2.0, 0.5, 0.3));
+  EXPECT_DOUBLE_EQ(oaComparativeReward(r3, s, zone), table2(2.0, 0.5, 0.3));
 }
 
 TEST(OaMdp, ConciseRewardAndActionChangePenalty) {
   const double r[] = {1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
   const OaSettings def = OaSettings::defaults();
-  EXPECT_DOUBLE_EQ(oaReward(r, true, 0, 0, def), -4.0);
-  EXPECT_DOUBLE_EQ(oaReward(r, false, 0, 0, def), 0.0);
-  EXPECT_DOUBLE_EQ(oaReward(r, false, 1, 0, def), -0.1);
-  EXPECT_DOUBLE_EQ(oaReward(r, true, 2, 1, def), -4.1);
-  EXPECT_DOUBLE_EQ(oaReward(r, false, 1, action_index::kNone, def), 0.0);
+  EXPECT_DOUBLE_EQ(oaReward(r, true, Action::Forward, Action::Forward, def), -4.0);
+  EXPECT_DOUBLE_EQ(oaReward(r, false, Action::Forward, Action::Forward, def), 0.0);
+  EXPECT_DOUBLE_EQ(oaReward(r, false, Action::Left, Action::Forward, def), -0.1);
+  EXPECT_DOUBLE_EQ(oaReward(r, true, Action::Right, Action::Left, def), -4.1);
+  EXPECT_DOUBLE_EQ(oaReward(r, false, Action::Left, std::nullopt, def), 0.0);
   OaSettings noPenalty = def;
   noPenalty.actionChangePenalty = false;
-  EXPECT_DOUBLE_EQ(oaReward(r, false, 1, 0, noPenalty), 0.0);
+  EXPECT_DOUBLE_EQ(oaReward(r, false, Action::Left, Action::Forward, noPenalty), 0.0);
   const OaSettings paper = OaSettings::paper();
-  EXPECT_DOUBLE_EQ(oaReward(r, false, 2, 0, paper), -0.2);
+  EXPECT_DOUBLE_EQ(oaReward(r, false, Action::Right, Action::Forward, paper), -0.2);
   EXPECT_FALSE(paper.previousActionFeatures);
 }
 
 TEST(OaMdp, ComparativeRewardInTheFullReward) {
   const OaSettings comparative = OaSettings::defaults(OaRewardKind::ComparativeValue);
   const double r[] = {2.0, 1.0, 4.0, 1.2, 5.0, 3.0};
-  EXPECT_DOUBLE_EQ(oaReward(r, false, 0, 0, comparative), table2(1.5, 0.9, 1.0));
-  EXPECT_DOUBLE_EQ(oaReward(r, false, 1, 0, comparative), table2(1.5, 0.9, 1.0) - 0.1);
-  EXPECT_DOUBLE_EQ(oaReward(r, true, 0, 0, comparative), -4.0);
+  EXPECT_DOUBLE_EQ(oaReward(r, false, Action::Forward, Action::Forward, comparative), table2(1.5, 0.9, 1.0));
+  EXPECT_DOUBLE_EQ(oaReward(r, false, Action::Left, Action::Forward, comparative), table2(1.5, 0.9, 1.0) - 0.1);
+  EXPECT_DOUBLE_EQ(oaReward(r, true, Action::Forward, Action::Forward, comparative), -4.0);
 }
 
 TEST(OaMdp, BasisSpecVariants) {
-  const BasisSpec def = oaBasisSpec();
+  const BasisSpec def = oaBasisSpec(SensorSettings{});
   EXPECT_EQ(def.order, 3);
   ASSERT_EQ(def.inputs.size(), 6u);
   EXPECT_EQ(def.inputs[0].scale, 5.0);
   EXPECT_EQ(def.extras.size(), 2u);
-  EXPECT_TRUE(oaBasisSpec(OaSettings::paper()).extras.empty());
+  EXPECT_TRUE(oaBasisSpec(SensorSettings{}, OaSettings::paper()).extras.empty());
   const BasisSpec sa = saBasisSpec();
   EXPECT_EQ(sa.order, 4);
   EXPECT_EQ(sa.inputs[0].scale, 10.0);

@@ -75,7 +75,7 @@ TEST(Sensors, ConesAndRaysFollowTheSpecLayout) {
   for (int n : {1, 2, 3, 5, 9}) {
     SensorSettings settings;
     settings.raysPerSensor = n;
-    const RangeSensors sensors(settings);
+    const RangeSensors sensors = RangeSensors::create(settings).value();
     EXPECT_EQ(sensors.rayAngles().size(), static_cast<std::size_t>(n == 1 ? 6 : 6 * (n - 1) + 1));
     for (int i = 0; i < kSensorCount; ++i) {
       const auto expected = specRayAngles(i, n);
@@ -93,6 +93,12 @@ TEST(Sensors, SettingsAreValidated) {
   EXPECT_NE((SensorSettings{0.0, 5}).validate().message().find("range"), std::string::npos);
   EXPECT_NE((SensorSettings{5.0, 0}).validate().message().find("raysPerSensor"), std::string::npos);
   EXPECT_NE((SensorSettings{5.0, 65}).validate().message().find("raysPerSensor"), std::string::npos);
+  // Bad settings are refused, not clamped.
+  const Result<RangeSensors> tooMany = RangeSensors::create(SensorSettings{5.0, 65});
+  ASSERT_FALSE(tooMany.ok());
+  EXPECT_EQ(tooMany.code(), ErrorCode::BadArgument);
+  EXPECT_NE(tooMany.message().find("raysPerSensor"), std::string::npos);
+  EXPECT_FALSE(RangeSensors::create(SensorSettings{-1.0, 5}).ok());
 }
 
 TEST(Sensors, ReadingsMatchAnalyticDistancesToBoxesAndCircles) {
@@ -103,7 +109,7 @@ TEST(Sensors, ReadingsMatchAnalyticDistancesToBoxesAndCircles) {
   for (int n : {1, 3, 5}) {
     SensorSettings settings;
     settings.raysPerSensor = n;
-    const RangeSensors sensors(settings);
+    const RangeSensors sensors = RangeSensors::create(settings).value();
     for (const RobotPose pose : {RobotPose{10.0, 12.0, 0.0}, RobotPose{10.0, 12.0, 1.1}, RobotPose{9.5, 13.2, -2.4},
                                  RobotPose{11.0, 15.0, kPi}, RobotPose{1.5, 2.0, -2.0}}) {
       SCOPED_TRACE(testing::Message() << "n " << n << " pose " << pose.x << "," << pose.y << "," << pose.theta);
@@ -170,8 +176,9 @@ TEST(Sensors, ReadingsAreCappedAtTheRange) {
   SensorSettings longRange;
   longRange.range = 12.0;
   PhysicsScene scene(Grid(40, 40));
-  EXPECT_NEAR(RangeSensors(longRange).read(scene, pose)[3], 12.0, 0.0);
-  EXPECT_NEAR(RangeSensors(longRange).read(scene, {32.0, 20.0, 0.0})[3], 8.0, 1e-4);  // the map edge
+  const RangeSensors longSensors = RangeSensors::create(longRange).value();
+  EXPECT_NEAR(longSensors.read(scene, pose)[3], 12.0, 0.0);
+  EXPECT_NEAR(longSensors.read(scene, {32.0, 20.0, 0.0})[3], 8.0, 1e-4);  // the map edge
 }
 
 TEST(Sensors, TheRobotsOwnBodyIsNeverSeenAndAnotherRobotIs) {

@@ -156,8 +156,8 @@ TEST(Course, TheSaPolicyAloneFailsAndRunsAreDeterministic) {
   const Result<PolicyFile> saFile = readPolicyJson(test::sourcePath("samples/policies/sa.json"));
   ASSERT_TRUE(saFile.ok()) << saFile.message();
   const Policy* sa = &saFile->policy;
-  const CourseRun a = course->run(*sa, nullptr, true);
-  const CourseRun b = course->run(*sa, nullptr, true);
+  const CourseRun a = course->run(*sa, nullptr, true).value();
+  const CourseRun b = course->run(*sa, nullptr, true).value();
   EXPECT_FALSE(a.success);
   EXPECT_TRUE(a.collided);
   EXPECT_EQ(a.oaDecisions, 0u);

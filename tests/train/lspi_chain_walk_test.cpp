@@ -70,7 +70,7 @@ SampleSet chainSamples(const Basis& basis, std::uint64_t seed, bool onlyLeft = f
       const int next = move(s, direction);
       const double raw[] = {static_cast<double>(s)};
       const double rawNext[] = {static_cast<double>(next)};
-      EXPECT_TRUE(samples.addRaw(basis, raw, action_index::kNone, a, reward(next), rawNext, action_index::kNone,
+      EXPECT_TRUE(samples.addRaw(basis, raw, std::nullopt, a, reward(next), rawNext, std::nullopt,
                                  false).ok());
       s = next;
     }
@@ -81,7 +81,7 @@ SampleSet chainSamples(const Basis& basis, std::uint64_t seed, bool onlyLeft = f
 int greedy(const Basis& basis, const std::vector<double>& w, int state) {
   std::vector<double> phi(basis.stateFeatureCount());
   const double raw[] = {static_cast<double>(state)};
-  basis.evaluate(raw, action_index::kNone, phi);
+  basis.evaluate(raw, std::nullopt, phi);
   double q[2] = {0.0, 0.0};
   for (int a = 0; a < 2; ++a) {
     for (std::size_t j = 0; j < phi.size(); ++j) q[a] += w[static_cast<std::size_t>(a) * phi.size() + j] * phi[j];

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sgrl/mdp.h"
+#include "sgrl/sensors.h"
 #include "train/lspi.h"
 
 namespace sgrl::tools {
@@ -180,20 +181,22 @@ TEST(LspiLstdq, RejectsBadSettings) {
 constexpr int kOaSamples = 1200;
 SampleSet oaSamples(std::uint64_t seed) {
   const OaSettings oa = OaSettings::defaults();
-  const Result<Basis> basis = Basis::create(oaBasisSpec(oa));
+  const Result<Basis> basis = Basis::create(oaBasisSpec(SensorSettings{}, oa));
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> reading(0.2, 5.0);
   std::uniform_int_distribution<int> action(0, 2);
   SampleSet samples(basis->stateFeatureCount(), 3);
-  int previous = action_index::kNone;
+  std::optional<Action> previous;
   for (int i = 0; i < kOaSamples; ++i) {
     double s[6], next[6];
     for (double& v : s) v = reading(rng);
     for (double& v : next) v = reading(rng);
-    const int a = action(rng);
+    const Action a = actionFromIndex(action(rng));
     const bool collided = next[2] < 0.4;
-    EXPECT_TRUE(samples.addRaw(*basis, s, previous, a, oaReward(next, collided, a, previous, oa), next, a, collided).ok());
-    previous = collided ? action_index::kNone : a;
+    EXPECT_TRUE(samples.addRaw(*basis, s, previous, actionIndex(a), oaReward(next, collided, a, previous, oa), next, a,
+                               collided)
+                    .ok());
+    previous = collided ? std::nullopt : std::optional<Action>(a);
   }
   return samples;
 }

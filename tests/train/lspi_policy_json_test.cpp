@@ -10,6 +10,7 @@
 #include <random>
 
 #include "sgrl/mdp.h"
+#include "sgrl/sensors.h"
 #include "test_paths.h"
 #include "train/lspi.h"
 #include "train/policy_json.h"
@@ -41,7 +42,7 @@ std::vector<double> awkwardWeights(std::size_t n, std::uint64_t seed) {
 }
 
 Policy oaPolicy(std::uint64_t seed) {
-  return Policy::create(MdpKind::ObstacleAvoiding, oaBasisSpec(), 3, awkwardWeights(258, seed)).value();
+  return Policy::create(MdpKind::ObstacleAvoiding, oaBasisSpec(SensorSettings{}), 3, awkwardWeights(258, seed)).value();
 }
 
 std::string writeText(const std::string& dir, const std::string& name, const std::string& text) {
@@ -54,7 +55,7 @@ TEST(LspiPolicyJson, RoundTripIsExact) {
   const std::string dir = test::scratchDir("lspi_policy_json_roundtrip");
   for (const Policy& policy :
        {oaPolicy(1), Policy::create(MdpKind::SubgoalApproaching, saBasisSpec(), 3, awkwardWeights(45, 2)).value(),
-        Policy::create(MdpKind::ObstacleAvoiding, oaBasisSpec(OaSettings::paper()), 3, awkwardWeights(252, 3)).value()}) {
+        Policy::create(MdpKind::ObstacleAvoiding, oaBasisSpec(SensorSettings{}, OaSettings::paper()), 3, awkwardWeights(252, 3)).value()}) {
     TrainingInfo info;
     info.seed = std::numeric_limits<std::uint64_t>::max();
     info.samples = 60000;
@@ -93,7 +94,7 @@ TEST(LspiPolicyJson, RoundTripIsExact) {
     const double sa[] = {3.0, -0.7};
     const std::span<const double> raw = policy.mdp() == MdpKind::ObstacleAvoiding ? std::span<const double>(s)
                                                                                  : std::span<const double>(sa);
-    EXPECT_EQ(read->policy.greedyAction(raw, 1), policy.greedyAction(raw, 1));
+    EXPECT_EQ(read->policy.greedyAction(raw, Action::Left).value(), policy.greedyAction(raw, Action::Left).value());
   }
 }
 

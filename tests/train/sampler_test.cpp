@@ -6,6 +6,7 @@
 #include <cstring>
 #include <map>
 
+#include "sgrl/sensors.h"
 #include "train/random_map.h"
 #include "train/sampler.h"
 #include "train_oracles.h"
@@ -113,7 +114,7 @@ TEST(Sampler, ActionsAreRedrawnEveryTwoDecisions) {
   int indexInEpisode = 0;
   for (std::size_t i = 0; i < ts.size(); ++i) {
     if (i > 0 && ts[i].episode != ts[i - 1].episode) indexInEpisode = 0;
-    ++counts[ts[i].action];
+    ++counts[actionIndex(ts[i].action)];
     if (indexInEpisode % 2 == 1) {
       EXPECT_EQ(ts[i].action, ts[i - 1].action) << "action changed inside its 1 s hold at " << i;
     } else if (indexInEpisode > 0) {
@@ -195,7 +196,7 @@ TEST(Sampler, SampleSetsCarryTerminalFlagsAndPreviousActions) {
   const Grid map = testMap();
   const auto samples = sampleOa(map, smallSettings(1000), 2);
   ASSERT_TRUE(samples.ok());
-  const Result<Basis> basis = Basis::create(oaBasisSpec());
+  const Result<Basis> basis = Basis::create(oaBasisSpec(SensorSettings{}));
   ASSERT_TRUE(basis.ok());
   const auto set = toSampleSet(*basis, samples->transitions);
   ASSERT_TRUE(set.ok());
@@ -206,10 +207,10 @@ TEST(Sampler, SampleSetsCarryTerminalFlagsAndPreviousActions) {
     const OaTransition& t = samples->transitions[i];
     EXPECT_EQ(set->terminal(i), t.terminal);
     // The two indicators (last features) encode the previous action of s and of s'.
-    EXPECT_EQ(set->stateFeatures(i)[k - 2], t.previousAction == action_index::kLeft ? 1.0f : 0.0f);
-    EXPECT_EQ(set->stateFeatures(i)[k - 1], t.previousAction == action_index::kRight ? 1.0f : 0.0f);
+    EXPECT_EQ(set->stateFeatures(i)[k - 2], t.previousAction == Action::Left ? 1.0f : 0.0f);
+    EXPECT_EQ(set->stateFeatures(i)[k - 1], t.previousAction == Action::Right ? 1.0f : 0.0f);
     if (!t.terminal) {
-      EXPECT_EQ(set->nextFeatures(i)[k - 2], t.action == action_index::kLeft ? 1.0f : 0.0f);
+      EXPECT_EQ(set->nextFeatures(i)[k - 2], t.action == Action::Left ? 1.0f : 0.0f);
     }
   }
 }

@@ -24,22 +24,15 @@
 // allocation-free, safe from any number of threads.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "sgrl/action.h"
 #include "sgrl/result.h"
 #include "sgrl/span.h"
 
 namespace sgrl {
-
-/// Action indices shared by both MDPs and the policies (conventions 5): 0 forward, 1 left, 2 right.
-namespace action_index {
-inline constexpr int kForward = 0;
-inline constexpr int kLeft = 1;
-inline constexpr int kRight = 2;
-inline constexpr int kCount = 3;
-inline constexpr int kNone = -1;  ///< "no previous action" (first decision of an episode)
-}  // namespace action_index
 
 /// Maps one raw input to the basis domain: clamp(raw / scale, min, max).
 struct InputNormalisation {
@@ -63,8 +56,8 @@ enum class BasisKind {
 
 /// Features appended after the monomials. They read the previous action, not the inputs.
 enum class ExtraFeature {
-  PreviousActionLeft,   ///< 1 if the previous action was action_index::kLeft, else 0
-  PreviousActionRight,  ///< 1 if the previous action was action_index::kRight, else 0
+  PreviousActionLeft,   ///< 1 if the previous action was Action::Left, else 0 (also with none)
+  PreviousActionRight,  ///< 1 if the previous action was Action::Right, else 0 (also with none)
 };
 
 /// Stable names used in policy files: "polynomial"; "previous_action_left", "previous_action_right".
@@ -111,12 +104,15 @@ class Basis {
   /// Normalises raw (length inputCount()) into out (same length).
   void normalise(Span<const double> raw, Span<double> out) const;
   /// phi_s from normalised inputs x. out.size() must equal stateFeatureCount().
-  /// previousAction: action_index value or kNone; only the extras read it.
-  void evaluateNormalised(Span<const double> x, int previousAction, Span<double> out) const;
+  /// previousAction: the action before this state, std::nullopt for none (the first
+  /// decision); only the extras read it.
+  void evaluateNormalised(Span<const double> x, std::optional<Action> previousAction, Span<double> out) const;
   /// phi_s from raw inputs (normalise, then evaluateNormalised). No heap allocation.
-  void evaluate(Span<const double> raw, int previousAction, Span<double> out) const;
-  /// phi(s, a) in the block layout: out.size() == actionCount * k, a in [0, actionCount).
-  void evaluateStateAction(Span<const double> raw, int previousAction, int action,
+  void evaluate(Span<const double> raw, std::optional<Action> previousAction, Span<double> out) const;
+  /// phi(s, a) in the block layout: out.size() == actionCount * k, block index a in
+  /// [0, actionCount) (actionIndex() of an Action for the navigation policies; the LSPI
+  /// tools also fit other action sets).
+  void evaluateStateAction(Span<const double> raw, std::optional<Action> previousAction, int action,
                            int actionCount, Span<double> out) const;
 
  private:

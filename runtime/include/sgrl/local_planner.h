@@ -22,18 +22,26 @@
 // own body, if registered in the scene, is passed as `self` (ignored by its sensors and
 // collision checks) and is NOT moved by the planner.
 //
+// create() checks once that the parts fit together (valid robot and arbitration
+// settings, an SA policy for SA, an OA policy for OA whose basis expects this sensor
+// range), so no decision can fail afterwards: step() and decide() return plain values.
+//
 // Example:
-//     sgrl::LocalPlanner planner(scene, sensors, robot, saPolicy, &oaPolicy, subgoals, start);
-//     while (!planner.finished() && planner.decisions() < limit) planner.step();
+//     sgrl::Result<sgrl::LocalPlanner> planner =
+//         sgrl::LocalPlanner::create(scene, sensors, robot, saPolicy, &oaPolicy, subgoals, start);
+//     if (!planner) return planner.error();
+//     while (!planner->finished() && planner->decisions() < limit) planner->step();
 //
 // Deterministic: same inputs, same trajectory, bit for bit.
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "sgrl/mdp.h"
 #include "sgrl/physics_scene.h"
 #include "sgrl/policy.h"
+#include "sgrl/result.h"
 #include "sgrl/robot.h"
 #include "sgrl/robot_motion.h"
 #include "sgrl/sensors.h"
@@ -61,10 +69,14 @@ struct LocalStep {
 class LocalPlanner {
  public:
   /// subgoals: world points, the last one is the final goal (empty: arrived at once).
-  /// oa may be null (SA only). Policies: SA 2 inputs, OA 6 inputs.
-  LocalPlanner(const PhysicsScene& scene, const RangeSensors& sensors, const RobotSettings& robot,
-               const Policy& sa, const Policy* oa, std::vector<Vec2> subgoals, RobotPose start,
-               const ArbitrationSettings& arbitration = {}, BodyId self = {});
+  /// oa may be null (SA only). start: world units, radians. BadArgument errors, each
+  /// naming the part and the fix: robot or arbitration settings invalid (their
+  /// validate()); sa not an SA policy (or empty); oa not an OA policy, or its basis
+  /// inputs' scale (the D_max it was trained with) differs from sensors.settings().range.
+  static Result<LocalPlanner> create(const PhysicsScene& scene, const RangeSensors& sensors,
+                                     const RobotSettings& robot, const Policy& sa, const Policy* oa,
+                                     std::vector<Vec2> subgoals, RobotPose start,
+                                     const ArbitrationSettings& arbitration = {}, BodyId self = {});
 
   /// The decision the planner would take now (no state change).
   LocalDecision decide() const;
@@ -75,8 +87,8 @@ class LocalPlanner {
   const RobotPose& pose() const { return pose_; }
   std::size_t subgoalIndex() const { return subgoal_; }
   const std::vector<Vec2>& subgoals() const { return subgoals_; }
-  /// The last action taken (action_index::kNone before the first decision).
-  int previousAction() const { return previousAction_; }
+  /// The last action taken (std::nullopt before the first decision).
+  std::optional<Action> previousAction() const { return previousAction_; }
   std::size_t decisions() const { return decisions_; }
   /// Decisions whose action differed from the previous decision's.
   std::size_t actionChanges() const { return actionChanges_; }
@@ -86,6 +98,10 @@ class LocalPlanner {
   bool finished() const { return arrived_ || collided_; }
 
  private:
+  // The parts were checked by create().
+  LocalPlanner(const PhysicsScene& scene, const RangeSensors& sensors, const RobotSettings& robot,
+               const Policy& sa, const Policy* oa, std::vector<Vec2> subgoals, RobotPose start,
+               const ArbitrationSettings& arbitration, BodyId self);
   void passReachedSubgoals();
 
   const PhysicsScene& scene_;
@@ -98,7 +114,7 @@ class LocalPlanner {
   BodyId self_;
   RobotPose pose_;
   std::size_t subgoal_ = 0;
-  int previousAction_ = action_index::kNone;
+  std::optional<Action> previousAction_;
   std::size_t decisions_ = 0;
   std::size_t actionChanges_ = 0;
   std::size_t oaDecisions_ = 0;

@@ -3,8 +3,8 @@
 // pure functions on plain numbers, plus the SA/OA arbitration of paper Fig. 5.
 //
 // Units: distances and sensor readings in world units (cells at the default cell
-// size 1), angles in radians. Actions are action_index values (sgrl/basis.h):
-// 0 forward, 1 left, 2 right.
+// size 1), angles in radians. Actions are sgrl::Action (sgrl/action.h); "no previous
+// action" is std::nullopt.
 //
 // SA (subgoal approaching): raw state (d_g, a_g): distance to the current subgoal
 //   (>= 0) and the signed angle from the heading to it, in [-pi, pi], positive when
@@ -14,6 +14,11 @@
 //   1-3 on the left, 4-6 on the right (conventions 6). Basis inputs S_i / D_max. The default
 //   OA basis also reads the previous action (two indicator features).
 //
+// Each parameter has one home: D_max is the sensors' range (SensorSettings::range; the
+// OA basis stores it as its inputs' scale), D_sa the arbitration's safe distance
+// (ArbitrationSettings::safeDistance; the comparative reward reads it from there, so the
+// OA policy is trained for the zone it will act in).
+//
 // Rewards are evaluated on the transition (s, a, s'): pass the state REACHED by the
 // action (s') and whether the action collided. Terminal transitions (collision,
 // leaving the map, reaching the SA goal) must not bootstrap in LSTDQ.
@@ -21,12 +26,17 @@
 // Everything here is allocation-free except the *BasisSpec() factories.
 
 #include <array>
+#include <optional>
 #include <string>
 
+#include "sgrl/action.h"
 #include "sgrl/basis.h"
+#include "sgrl/result.h"
 #include "sgrl/span.h"
 
 namespace sgrl {
+
+struct SensorSettings;  // sgrl/sensors.h: the home of D_max
 
 /// Which MDP a policy solves / which one acts.
 enum class MdpKind {
@@ -45,6 +55,28 @@ inline constexpr int kOaInputCount = 6;
 /// target is on the left (counter-clockwise). heading in radians, any value; (dx, dy) in
 /// world units (target minus robot). Returns 0 for dx = dy = 0.
 double signedAngleTo(double heading, double dx, double dy);
+
+// ------------------------------------------------------------------- arbitration
+
+/// Paper Fig. 5. Also the home of D_sa for the OA comparative reward (Table 2).
+struct ArbitrationSettings {
+  double safeDistance = 1.5;        ///< D_sa: OA acts when S_min < this; world units, finite, >= 0
+  double subgoalTolerance = 1.5;    ///< move on from an intermediate subgoal within this distance; world units, finite, >= 0
+  double finalGoalTolerance = 0.5;  ///< the final goal is reached within this distance; world units, finite, >= 0
+  /// Ok, or a BadArgument error naming the first bad field, its value and the limits.
+  Status validate() const;
+};
+
+/// Paper Fig. 5: OA when the smallest reading is below D_sa, else SA. readings.size() == 6.
+MdpKind chooseMdp(Span<const double> readings, const ArbitrationSettings& settings = {});
+/// Tolerance for the current subgoal: finalGoalTolerance for the last one, else subgoalTolerance.
+inline double subgoalToleranceFor(bool isFinalGoal, const ArbitrationSettings& settings = {}) {
+  return isFinalGoal ? settings.finalGoalTolerance : settings.subgoalTolerance;
+}
+/// True when the robot is within tolerance (distance < tolerance) of the current subgoal.
+inline bool subgoalReached(double distance, bool isFinalGoal, const ArbitrationSettings& settings = {}) {
+  return distance < subgoalToleranceFor(isFinalGoal, settings);
+}
 
 // ---------------------------------------------------------------------------- SA
 
@@ -80,15 +112,13 @@ const char* oaRewardKindName(OaRewardKind kind);
 bool parseOaRewardKind(const std::string& name, OaRewardKind& out);
 
 struct OaSettings {
-  double maxRange = 5.0;                       ///< D_max: sensor range and normaliser, world units, > 0
   OaRewardKind reward = OaRewardKind::Concise; ///< default (conventions 7.4): concise plus penalty
   bool actionChangePenalty = true;             ///< add -penalty when the action differs from the previous one
   double penalty = 0.1;                        ///< size of the action-change penalty (>= 0); paper: 0.2
   bool previousActionFeatures = true;          ///< basis appends "previous was left/right" (86 terms)
   double collisionReward = -4.0;               ///< concise reward on collision, and Table 2 row 1
   double comparativeScale = 0.9;               ///< P of Table 2
-  double brakeDistance = 0.5;                  ///< D_ur of Table 2, world units
-  double safeDistance = 1.5;                   ///< D_sa of Table 2, world units
+  double brakeDistance = 0.5;                  ///< D_ur of Table 2, world units (D_sa: ArbitrationSettings)
   double tieTolerance = 1e-9;                  ///< readings closer than this count as equal (Table 2 rows 3-4)
 
   /// The default variant (conventions 7.5): previous-action features on, penalty 0.1.
@@ -97,8 +127,8 @@ struct OaSettings {
   static OaSettings paper(OaRewardKind reward = OaRewardKind::Concise);
 };
 
-/// Basis inputs S_i / D_max (clamped to [0, 1]); readings.size() == 6.
-std::array<double, kOaInputCount> oaBasisInputs(Span<const double> readings, const OaSettings& settings = {});
+/// Basis inputs S_i / D_max (clamped to [0, 1]), D_max = sensors.range; readings.size() == 6.
+std::array<double, kOaInputCount> oaBasisInputs(Span<const double> readings, const SensorSettings& sensors);
 /// Paper Table 2, conditions checked in order (S_min = min S_i; S_l1 <= S_l2 <= S_l3 the
 /// sorted left readings S1..S3, S_r1 <= S_r2 <= S_r3 the sorted right readings S4..S6):
 ///   1. S_min < D_ur                         -> collisionReward (-4)
@@ -109,34 +139,17 @@ std::array<double, kOaInputCount> oaBasisInputs(Span<const double> readings, con
 ///   5. otherwise                            -> -P * (D_sa - min(S_l3, S_r3))
 /// Rows 3-5 apply only when S_min < D_sa (rows 1-2 failed). Rows 4-5 are taken
 /// literally: they may be positive when the second/third minima exceed D_sa.
-/// readings.size() == 6. No collision term: see oaReward.
-double oaComparativeReward(Span<const double> readings, const OaSettings& settings = {});
+/// readings.size() == 6. D_sa is arbitration.safeDistance. No collision term: see oaReward.
+double oaComparativeReward(Span<const double> readings, const OaSettings& settings = {},
+                           const ArbitrationSettings& arbitration = {});
 /// Full OA reward of one transition: base reward (concise: collisionReward if collided
 /// else 0; comparative: collisionReward if collided else Table 2 on the readings of s')
-/// plus, if enabled, -penalty when previousAction != kNone and action != previousAction.
-double oaReward(Span<const double> readings, bool collided, int action, int previousAction,
-                const OaSettings& settings = {});
+/// plus, if enabled, -penalty when there is a previous action and action differs from it.
+double oaReward(Span<const double> readings, bool collided, Action action, std::optional<Action> previousAction,
+                const OaSettings& settings = {}, const ArbitrationSettings& arbitration = {});
 /// Polynomial basis of order 3 on S1..S6 (84 terms), plus the two previous-action
-/// indicators when settings.previousActionFeatures (86 terms).
-BasisSpec oaBasisSpec(const OaSettings& settings = {}, int order = 3);
-
-// ------------------------------------------------------------------- arbitration
-
-struct ArbitrationSettings {
-  double safeDistance = 1.5;        ///< D_sa: OA acts when S_min < this; world units
-  double subgoalTolerance = 1.5;    ///< move on from an intermediate subgoal within this distance
-  double finalGoalTolerance = 0.5;  ///< the final goal is reached within this distance
-};
-
-/// Paper Fig. 5: OA when the smallest reading is below D_sa, else SA. readings.size() == 6.
-MdpKind chooseMdp(Span<const double> readings, const ArbitrationSettings& settings = {});
-/// Tolerance for the current subgoal: finalGoalTolerance for the last one, else subgoalTolerance.
-inline double subgoalToleranceFor(bool isFinalGoal, const ArbitrationSettings& settings = {}) {
-  return isFinalGoal ? settings.finalGoalTolerance : settings.subgoalTolerance;
-}
-/// True when the robot is within tolerance (distance < tolerance) of the current subgoal.
-inline bool subgoalReached(double distance, bool isFinalGoal, const ArbitrationSettings& settings = {}) {
-  return distance < subgoalToleranceFor(isFinalGoal, settings);
-}
+/// indicators when settings.previousActionFeatures (86 terms). Every input's scale is
+/// D_max = sensors.range (the policy file and the .nav keep it there).
+BasisSpec oaBasisSpec(const SensorSettings& sensors, const OaSettings& settings = {}, int order = 3);
 
 }  // namespace sgrl

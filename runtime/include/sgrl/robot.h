@@ -12,7 +12,7 @@
 // when omega == 0); stepPose() integrates it in closed form, so one 0.1 s step equals
 // any number of tiny Euler steps up to rounding.
 //
-// The three actions (docs/conventions.md section 5), index 0, 1, 2 in this order:
+// The three actions (sgrl/action.h, docs/conventions.md section 5), index 0, 1, 2 in this order:
 //     Forward (wl, wr) = (0.5, 0.5): straight, v = 0.5
 //     Left    (wl, wr) = (0.5, 0):   CCW arc, v = 0.25, omega = +0.5, radius 0.5
 //     Right   (wl, wr) = (0, 0.5):   CW arc,  v = 0.25, omega = -0.5, radius 0.5
@@ -26,10 +26,7 @@
 //
 // Everything here is a pure function of its arguments: deterministic, thread-safe.
 
-#include <array>
-#include <cstdint>
-#include <string_view>
-
+#include "sgrl/action.h"
 #include "sgrl/result.h"
 
 namespace sgrl {
@@ -44,20 +41,6 @@ struct RobotPose {
   }
   friend constexpr bool operator!=(const RobotPose& a, const RobotPose& b) { return !(a == b); }
 };
-
-/// The discrete action set of both MDPs. The values are the action indices used by
-/// the policies (basis blocks, sample files).
-enum class Action : std::uint8_t { Forward = 0, Left = 1, Right = 2 };
-
-inline constexpr int kActionCount = 3;
-inline constexpr std::array<Action, kActionCount> kAllActions{Action::Forward, Action::Left,
-                                                               Action::Right};
-
-constexpr int actionIndex(Action action) { return static_cast<int>(action); }
-/// index must be in [0, kActionCount).
-constexpr Action actionFromIndex(int index) { return static_cast<Action>(index); }
-/// "forward", "left" or "right".
-std::string_view actionName(Action action);
 
 /// Track (wheel) angular speeds in rad/s.
 struct WheelSpeeds {

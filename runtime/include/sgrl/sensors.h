@@ -25,6 +25,7 @@
 // Example:
 //     sgrl::RangeSensors sensors;                       // defaults of conventions 6
 //     sgrl::SensorReadings s = sensors.read(scene, pose, selfBody);
+//     sgrl::Result<sgrl::RangeSensors> wide = sgrl::RangeSensors::create({8.0, 5});
 //     double leftFront = s[2];                          // S3, cone [30, 0] degrees
 
 #include <array>
@@ -43,7 +44,9 @@ inline constexpr int kSensorCount = 6;
 using SensorReadings = std::array<double, kSensorCount>;
 
 struct SensorSettings {
-  double range = 5.0;     ///< D_max, world units; finite, > 0
+  /// D_max, world units; finite, > 0. The one home of D_max: the OA basis takes its scale
+  /// from here (oaBasisSpec), and LocalPlanner checks that an OA policy matches it.
+  double range = 5.0;
   int raysPerSensor = 5;  ///< rays per 30 degree cone, edges included; 1 to 64
   /// Ok, or an error naming the bad field, its value and the allowed range.
   Status validate() const;
@@ -60,9 +63,11 @@ SensorCone sensorCone(int sensor);
 
 class RangeSensors {
  public:
-  /// settings must be valid (check settings.validate() first; invalid values are clamped
-  /// to the nearest valid ones).
-  explicit RangeSensors(const SensorSettings& settings = {});
+  /// The defaults of conventions 6 (range 5, 5 rays per cone).
+  RangeSensors();
+  /// Sensors with the given settings; a BadArgument error (settings.validate()) names a
+  /// bad field, its limits and the fix.
+  static Result<RangeSensors> create(const SensorSettings& settings);
 
   const SensorSettings& settings() const { return settings_; }
   /// The distinct rays' angles in the robot frame (radians, from +pi/2 down to -pi/2).
@@ -80,6 +85,8 @@ class RangeSensors {
                 FanCastMethod method = FanCastMethod::LocalCandidates) const;
 
  private:
+  explicit RangeSensors(const SensorSettings& settings);  // settings are valid
+
   SensorSettings settings_;
   std::vector<double> rayAngles_;
   std::vector<Vec2> rayDirections_;  // unit vectors in the robot frame

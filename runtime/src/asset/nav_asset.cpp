@@ -80,9 +80,9 @@ Result<NavAsset> NavAsset::build(NavAssetInput input, const std::function<void(N
   if (!std::isfinite(input.alert.safetyDistance) || input.alert.safetyDistance < 0.0)
     return Error{"NavAssetInput.alert.safetyDistance " + describeNumber(input.alert.safetyDistance) +
                  " is not valid; expected a distance >= 0 in world units"};
-  if (input.sa.policy.mdp() != MdpKind::SubgoalApproaching || input.sa.policy.actionCount() != action_index::kCount)
+  if (input.sa.policy.mdp() != MdpKind::SubgoalApproaching || input.sa.policy.actionCount() != kActionCount)
     return Error{"NavAssetInput.sa must be a subgoal-approaching policy with 3 actions"};
-  if (input.oa.policy.mdp() != MdpKind::ObstacleAvoiding || input.oa.policy.actionCount() != action_index::kCount)
+  if (input.oa.policy.mdp() != MdpKind::ObstacleAvoiding || input.oa.policy.actionCount() != kActionCount)
     return Error{"NavAssetInput.oa must be an obstacle-avoiding policy with 3 actions"};
 
   NavAsset asset;

@@ -163,8 +163,8 @@ bool readPolicy(ByteReader& in, MdpKind expected, NavPolicy& out) {
   if (!in.array("weights", weights)) return false;
   NavPolicy policy;
   if (!readTextFields(in, "training", policy.training) || !in.expectEnd()) return false;
-  if (actionCount != static_cast<std::uint32_t>(action_index::kCount))
-    return in.fail("action_count", std::to_string(actionCount) + " is not " + std::to_string(action_index::kCount) +
+  if (actionCount != static_cast<std::uint32_t>(kActionCount))
+    return in.fail("action_count", std::to_string(actionCount) + " is not " + std::to_string(kActionCount) +
                                        " (forward, left, right)");
   if (Result<Basis> basis = Basis::create(spec); !basis) return in.fail("basis", basis.message());
   Result<Policy> created = Policy::create(expected, std::move(spec), static_cast<int>(actionCount), std::move(weights));

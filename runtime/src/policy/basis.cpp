@@ -146,7 +146,7 @@ void Basis::normalise(Span<const double> raw, Span<double> out) const {
   for (std::size_t i = 0; i < spec_.inputs.size(); ++i) out[i] = spec_.inputs[i].apply(raw[i]);
 }
 
-void Basis::evaluateNormalised(Span<const double> x, int previousAction, Span<double> out) const {
+void Basis::evaluateNormalised(Span<const double> x, std::optional<Action> previousAction, Span<double> out) const {
   assert(x.size() == inputCount() && out.size() == stateFeatureCount());
   const std::size_t terms = parent_.size();
   if (terms == 0) return;
@@ -155,20 +155,19 @@ void Basis::evaluateNormalised(Span<const double> x, int previousAction, Span<do
     out[t] = out[static_cast<std::size_t>(parent_[t])] * x[static_cast<std::size_t>(variable_[t])];
   }
   for (std::size_t j = 0; j < spec_.extras.size(); ++j) {
-    const int wanted = spec_.extras[j] == ExtraFeature::PreviousActionLeft ? action_index::kLeft
-                                                                         : action_index::kRight;
+    const Action wanted = spec_.extras[j] == ExtraFeature::PreviousActionLeft ? Action::Left : Action::Right;
     out[terms + j] = previousAction == wanted ? 1.0 : 0.0;
   }
 }
 
-void Basis::evaluate(Span<const double> raw, int previousAction, Span<double> out) const {
+void Basis::evaluate(Span<const double> raw, std::optional<Action> previousAction, Span<double> out) const {
   std::array<double, kMaxInputs> x;
   const Span<double> normalised(x.data(), inputCount());
   normalise(raw, normalised);
   evaluateNormalised(normalised, previousAction, out);
 }
 
-void Basis::evaluateStateAction(Span<const double> raw, int previousAction, int action,
+void Basis::evaluateStateAction(Span<const double> raw, std::optional<Action> previousAction, int action,
                                 int actionCount, Span<double> out) const {
   const std::size_t k = stateFeatureCount();
   assert(action >= 0 && action < actionCount && out.size() == k * static_cast<std::size_t>(actionCount));

@@ -2,9 +2,44 @@
 #include "sgrl/local_planner.h"
 
 #include <cmath>
+#include <string>
 #include <utility>
 
 namespace sgrl {
+
+namespace {
+
+Status checkPolicies(const RangeSensors& sensors, const Policy& sa, const Policy* oa) {
+  if (sa.actionCount() == 0 || sa.mdp() != MdpKind::SubgoalApproaching)
+    return Error{"local planner: the sa policy is empty or not a subgoal-approaching policy; pass the SA policy "
+                 "(mdp \"sa\") of the policy file or NavAsset::saPolicy()"};
+  if (oa == nullptr) return {};
+  if (oa->actionCount() == 0 || oa->mdp() != MdpKind::ObstacleAvoiding)
+    return Error{"local planner: the oa policy is empty or not an obstacle-avoiding policy; pass the OA policy "
+                 "(mdp \"oa\") or null for SA only"};
+  // The OA basis divides each reading by D_max; readings of another range would reach
+  // the policy outside the scale it was trained on.
+  const double range = sensors.settings().range;
+  for (const InputNormalisation& input : oa->basisSpec().inputs) {
+    if (input.scale != range)
+      return Error{"local planner: the oa policy was trained for sensor range " + std::to_string(input.scale) +
+                   " (its basis input scale), the sensors have range " + std::to_string(range) +
+                   "; set SensorSettings::range to the policy's range or train a policy for this range"};
+  }
+  return {};
+}
+
+}  // namespace
+
+Result<LocalPlanner> LocalPlanner::create(const PhysicsScene& scene, const RangeSensors& sensors,
+                                          const RobotSettings& robot, const Policy& sa, const Policy* oa,
+                                          std::vector<Vec2> subgoals, RobotPose start,
+                                          const ArbitrationSettings& arbitration, BodyId self) {
+  if (Status s = robot.validate(); !s) return Error{"local planner: " + s.message()};
+  if (Status s = arbitration.validate(); !s) return Error{"local planner: " + s.message()};
+  if (Status s = checkPolicies(sensors, sa, oa); !s) return s.error();
+  return LocalPlanner(scene, sensors, robot, sa, oa, std::move(subgoals), start, arbitration, self);
+}
 
 LocalPlanner::LocalPlanner(const PhysicsScene& scene, const RangeSensors& sensors, const RobotSettings& robot,
                            const Policy& sa, const Policy* oa, std::vector<Vec2> subgoals, RobotPose start,
@@ -41,14 +76,14 @@ LocalDecision LocalPlanner::decide() const {
     d.subgoalAngle = signedAngleTo(pose_.theta, g.x - pose_.x, g.y - pose_.y);
   }
   d.mdp = oa_ != nullptr ? chooseMdp(d.readings, arbitration_) : MdpKind::SubgoalApproaching;
-  int action = 0;
+  // create() matched each policy to its MDP, whose state has exactly these inputs, so
+  // greedyAction cannot fail here.
   if (d.mdp == MdpKind::ObstacleAvoiding) {
-    action = oa_->greedyAction(d.readings, previousAction_);
+    d.action = oa_->greedyAction(d.readings, previousAction_).value();
   } else {
     const double state[] = {d.subgoalDistance, d.subgoalAngle};
-    action = sa_.greedyAction(state, previousAction_);
+    d.action = sa_.greedyAction(state, previousAction_).value();
   }
-  d.action = actionFromIndex(action);
   return d;
 }
 
@@ -62,10 +97,9 @@ LocalStep LocalPlanner::step() {
   }
   s.decision = decide();
   const DecisionResult motion = runDecision(scene_, pose_, s.decision.action, robot_, self_);
-  const int action = actionIndex(s.decision.action);
-  if (previousAction_ != action_index::kNone && previousAction_ != action) ++actionChanges_;
+  if (previousAction_ && *previousAction_ != s.decision.action) ++actionChanges_;
   if (s.decision.mdp == MdpKind::ObstacleAvoiding) ++oaDecisions_;
-  previousAction_ = action;
+  previousAction_ = s.decision.action;
   ++decisions_;
   pose_ = motion.pose;
   s.to = pose_;

@@ -4,6 +4,9 @@
 #include <cassert>
 #include <cmath>
 #include <numbers>
+#include <string>
+
+#include "sgrl/sensors.h"
 
 namespace sgrl {
 namespace {
@@ -16,7 +19,13 @@ static_assert(3.141592653589793238462643383279502884 == std::numbers::pi);
 InputNormalisation saDistanceInput(const SaSettings& s) { return {"distance_to_goal", s.distanceNorm, 0.0, 1.0}; }
 InputNormalisation saAngleInput() { return {"angle_to_goal", kPi, -1.0, 1.0}; }
 // Unnamed so that the per-call use in oaBasisInputs builds no string.
-InputNormalisation oaReadingInput(const OaSettings& s) { return {{}, s.maxRange, 0.0, 1.0}; }
+InputNormalisation oaReadingInput(const SensorSettings& sensors) { return {{}, sensors.range, 0.0, 1.0}; }
+
+Status checkDistance(const char* field, double value) {
+  if (std::isfinite(value) && value >= 0.0) return {};
+  return Error{std::string("arbitration settings: ") + field + " = " + std::to_string(value) +
+               " world units; give a finite distance >= 0"};
+}
 
 // The three readings of one side, ascending.
 std::array<double, 3> sortedSide(Span<const double> readings, std::size_t first) {
@@ -92,21 +101,23 @@ OaSettings OaSettings::paper(OaRewardKind reward) {
   return s;
 }
 
-std::array<double, kOaInputCount> oaBasisInputs(Span<const double> readings, const OaSettings& settings) {
+std::array<double, kOaInputCount> oaBasisInputs(Span<const double> readings, const SensorSettings& sensors) {
   assert(readings.size() == kOaInputCount);
-  const InputNormalisation input = oaReadingInput(settings);
+  const InputNormalisation input = oaReadingInput(sensors);
   std::array<double, kOaInputCount> x{};
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = input.apply(readings[i]);
   return x;
 }
 
-double oaComparativeReward(Span<const double> readings, const OaSettings& settings) {
+double oaComparativeReward(Span<const double> readings, const OaSettings& settings,
+                           const ArbitrationSettings& arbitration) {
+  const double safeDistance = arbitration.safeDistance;
   assert(readings.size() == kOaInputCount);
   const std::array<double, 3> left = sortedSide(readings, 0);
   const std::array<double, 3> right = sortedSide(readings, 3);
   const double sMin = std::min(left[0], right[0]);
   if (sMin < settings.brakeDistance) return settings.collisionReward;  // row 1
-  if (sMin >= settings.safeDistance) return 0.0;                       // row 2
+  if (sMin >= safeDistance) return 0.0;                                // row 2
   const auto differ = [&](std::size_t rank) {
     return std::abs(left[rank] - right[rank]) > settings.tieTolerance;
   };
@@ -114,35 +125,41 @@ double oaComparativeReward(Span<const double> readings, const OaSettings& settin
   std::size_t rank = 2;
   if (differ(0)) rank = 0;
   else if (differ(1)) rank = 1;
-  return -settings.comparativeScale * (settings.safeDistance - std::min(left[rank], right[rank]));
+  return -settings.comparativeScale * (safeDistance - std::min(left[rank], right[rank]));
 }
 
-double oaReward(Span<const double> readings, bool collided, int action, int previousAction,
-                const OaSettings& settings) {
+double oaReward(Span<const double> readings, bool collided, Action action, std::optional<Action> previousAction,
+                const OaSettings& settings, const ArbitrationSettings& arbitration) {
   double reward = 0.0;
   if (collided) {
     reward = settings.collisionReward;
   } else if (settings.reward == OaRewardKind::ComparativeValue) {
-    reward = oaComparativeReward(readings, settings);
+    reward = oaComparativeReward(readings, settings, arbitration);
   }
-  if (settings.actionChangePenalty && previousAction != action_index::kNone && action != previousAction) {
+  if (settings.actionChangePenalty && previousAction && action != *previousAction) {
     reward -= settings.penalty;
   }
   return reward;
 }
 
-BasisSpec oaBasisSpec(const OaSettings& settings, int order) {
+BasisSpec oaBasisSpec(const SensorSettings& sensors, const OaSettings& settings, int order) {
   BasisSpec spec;
   spec.kind = BasisKind::Polynomial;
   spec.order = order;
   for (int i = 1; i <= kOaInputCount; ++i) {
-    spec.inputs.push_back(oaReadingInput(settings));
+    spec.inputs.push_back(oaReadingInput(sensors));
     spec.inputs.back().name = "S" + std::to_string(i);
   }
   if (settings.previousActionFeatures) {
     spec.extras = {ExtraFeature::PreviousActionLeft, ExtraFeature::PreviousActionRight};
   }
   return spec;
+}
+
+Status ArbitrationSettings::validate() const {
+  if (Status s = checkDistance("safeDistance", safeDistance); !s) return s;
+  if (Status s = checkDistance("subgoalTolerance", subgoalTolerance); !s) return s;
+  return checkDistance("finalGoalTolerance", finalGoalTolerance);
 }
 
 MdpKind chooseMdp(Span<const double> readings, const ArbitrationSettings& settings) {

@@ -22,8 +22,8 @@ Result<Policy> Policy::create(MdpKind mdp, BasisSpec spec, int actionCount, std:
     return Error{std::string("a ") + mdpKindName(mdp) + " policy needs " + std::to_string(wantedInputs) +
                  " basis inputs, got " + std::to_string(spec.inputs.size())};
   }
-  if (actionCount < 1 || actionCount > kMaxActions) {
-    return Error{"policy action count must be 1.." + std::to_string(kMaxActions) + ", got " +
+  if (actionCount != kActionCount) {
+    return Error{"policy action count must be " + std::to_string(kActionCount) + " (forward, left, right), got " +
                  std::to_string(actionCount)};
   }
   Result<Basis> basis = Basis::create(std::move(spec));
@@ -45,35 +45,51 @@ Result<Policy> Policy::create(MdpKind mdp, BasisSpec spec, int actionCount, std:
   return policy;
 }
 
-Span<const double> Policy::actionWeights(int action) const {
-  assert(action >= 0 && action < actionCount_);
+Span<const double> Policy::actionWeights(Action action) const {
+  assert(actionCount_ == kActionCount);
   const std::size_t k = stateFeatureCount();
-  return Span<const double>(weights_).subspan(static_cast<std::size_t>(action) * k, k);
+  return Span<const double>(weights_).subspan(static_cast<std::size_t>(actionIndex(action)) * k, k);
 }
 
-void Policy::qValues(Span<const double> raw, int previousAction, Span<double> out) const {
-  assert(out.size() == static_cast<std::size_t>(actionCount_));
+Status Policy::checkInput(Span<const double> raw) const {
+  if (actionCount_ == 0)
+    return Error{"policy: the policy is empty (default-constructed); build it with Policy::create or take it from a "
+                 "policy file or a NavAsset"};
+  if (raw.size() != basis_.inputCount())
+    return Error{std::string(mdpKindName(mdp_)) + " policy: got " + std::to_string(raw.size()) +
+                 " raw inputs, its basis reads " + std::to_string(basis_.inputCount()) +
+                 "; pass one value per input (sa: d_g, a_g; oa: S1..S6)"};
+  return {};
+}
+
+void Policy::computeQ(Span<const double> raw, std::optional<Action> previousAction,
+                      std::array<double, kActionCount>& q) const {
   const std::size_t k = stateFeatureCount();
-  if (raw.size() != basis_.inputCount()) {
-    for (double& q : out) q = 0.0;
-    return;
-  }
   std::array<double, Basis::kMaxStateFeatures> phi;
   basis_.evaluate(raw, previousAction, Span<double>(phi.data(), k));
-  for (int a = 0; a < actionCount_; ++a) {
-    out[static_cast<std::size_t>(a)] = dot(weights_.data() + static_cast<std::size_t>(a) * k, phi.data(), k);
-  }
+  for (std::size_t a = 0; a < q.size(); ++a) q[a] = dot(weights_.data() + a * k, phi.data(), k);
 }
 
-int Policy::greedyAction(Span<const double> raw, int previousAction) const {
-  if (actionCount_ == 0 || raw.size() != basis_.inputCount()) return 0;
-  std::array<double, kMaxActions> q;
-  qValues(raw, previousAction, Span<double>(q.data(), static_cast<std::size_t>(actionCount_)));
-  int best = 0;
-  for (int a = 1; a < actionCount_; ++a) {
-    if (q[static_cast<std::size_t>(a)] > q[static_cast<std::size_t>(best)]) best = a;  // strict: ties keep the lower index
+Status Policy::qValues(Span<const double> raw, std::optional<Action> previousAction, Span<double> out) const {
+  if (Status s = checkInput(raw); !s) return s;
+  if (out.size() != static_cast<std::size_t>(actionCount_))
+    return Error{"policy qValues: out holds " + std::to_string(out.size()) + " values; give one per action (" +
+                 std::to_string(kActionCount) + ")"};
+  std::array<double, kActionCount> q;
+  computeQ(raw, previousAction, q);
+  for (std::size_t a = 0; a < q.size(); ++a) out[a] = q[a];
+  return {};
+}
+
+Result<Action> Policy::greedyAction(Span<const double> raw, std::optional<Action> previousAction) const {
+  if (Status s = checkInput(raw); !s) return s.error();
+  std::array<double, kActionCount> q;
+  computeQ(raw, previousAction, q);
+  std::size_t best = 0;
+  for (std::size_t a = 1; a < q.size(); ++a) {
+    if (q[a] > q[best]) best = a;  // strict: ties keep the lower index
   }
-  return best;
+  return actionFromIndex(static_cast<int>(best));
 }
 
 }  // namespace sgrl

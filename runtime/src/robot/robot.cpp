@@ -23,15 +23,6 @@ Status checkPositive(const char* field, double value, const char* unit) {
 
 }  // namespace
 
-std::string_view actionName(Action action) {
-  switch (action) {
-    case Action::Forward: return "forward";
-    case Action::Left: return "left";
-    case Action::Right: return "right";
-  }
-  return "unknown";
-}
-
 int RobotSettings::substepCount() const {
   // The small tolerance keeps 0.5 / 0.1 (= 5.000000000000001 in doubles) at 5.
   const double ratio = decisionInterval / integrationStep;

@@ -19,10 +19,11 @@ constexpr double kConeWidth = std::numbers::pi / 6.0;  // 30 degrees
 
 Status SensorSettings::validate() const {
   if (!std::isfinite(range) || !(range > 0.0))
-    return Error{"sensor settings: range = " + std::to_string(range) + " world units; it must be finite and > 0"};
+    return Error{"sensor settings: range = " + std::to_string(range) +
+                 " world units; give a finite range > 0 (default 5)"};
   if (raysPerSensor < 1 || raysPerSensor > kMaxRaysPerSensor)
     return Error{"sensor settings: raysPerSensor = " + std::to_string(raysPerSensor) + "; give 1 to " +
-                 std::to_string(kMaxRaysPerSensor)};
+                 std::to_string(kMaxRaysPerSensor) + " rays per cone (default 5)"};
   return {};
 }
 
@@ -31,10 +32,15 @@ SensorCone sensorCone(int sensor) {
   return {left, left - kConeWidth};
 }
 
+RangeSensors::RangeSensors() : RangeSensors(SensorSettings{}) {}
+
+Result<RangeSensors> RangeSensors::create(const SensorSettings& settings) {
+  if (Status s = settings.validate(); !s) return s.error();
+  return RangeSensors(settings);
+}
+
 RangeSensors::RangeSensors(const SensorSettings& settings) : settings_(settings) {
   assert(settings.validate().ok());
-  if (!std::isfinite(settings_.range) || !(settings_.range > 0.0)) settings_.range = SensorSettings{}.range;
-  settings_.raysPerSensor = std::clamp(settings_.raysPerSensor, 1, kMaxRaysPerSensor);
 
   const int n = settings_.raysPerSensor;
   if (n == 1) {
