@@ -77,7 +77,8 @@ Result<TrainingOutcome> trainPolicy(std::span<const Grid> maps, const std::strin
   if (!(settings.ridgePerSample >= 0.0) || (settings.ridge && !(*settings.ridge >= 0.0)))
     return Error{"training: lambda must be >= 0"};
   const bool oa = settings.mdp == MdpKind::ObstacleAvoiding;
-  const BasisSpec spec = oa ? oaBasisSpec(settings.sampling.sensors, settings.sampling.oa) : saBasisSpec(settings.sampling.sa);
+  const SamplingSettings& sampling = settings.sampling;
+  const BasisSpec spec = oa ? oaBasisSpec(sampling.sensors, sampling.oa) : saBasisSpec(sampling.sa);
   Result<Basis> basis = Basis::create(spec);
   if (!basis) return Error{basis.message()};
 

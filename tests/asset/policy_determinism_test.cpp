@@ -87,7 +87,8 @@ TEST(NavAssetPolicies, LoadedPoliciesEqualThePolicyFilesAndActTheSame) {
   for (int i = 0; i < 4000; ++i) {
     const double state[2] = {distance(rng), angle(rng)};
     const int a = actionIndex(saLoaded.greedyAction(state).value());
-    ASSERT_EQ(a, actionIndex(saFile->policy.greedyAction(state).value())) << "SA state " << state[0] << ", " << state[1];
+    ASSERT_EQ(a, actionIndex(saFile->policy.greedyAction(state).value()))
+        << "SA state " << state[0] << ", " << state[1];
     ASSERT_TRUE(a >= 0 && a < 3);
     ++saActions[a];
   }

@@ -48,7 +48,8 @@ SampleSet syntheticOaSamples(const sgrl::OaSettings& oa, std::size_t count, std:
     }
     const bool collided = *std::min_element(next.begin(), next.end()) < 0.3;
     const double r = sgrl::oaReward(next, collided, action, previous, oa);
-    const sgrl::Status added = samples.addRaw(*basis, s, previous, sgrl::actionIndex(action), r, next, action, collided);
+    const sgrl::Status added =
+        samples.addRaw(*basis, s, previous, sgrl::actionIndex(action), r, next, action, collided);
     benchmark::DoNotOptimize(added.ok());
     previous = action;
     s = next;

@@ -33,13 +33,17 @@ struct Fixture {
   RobotSettings robot;
   Policy saForward = constantPolicy(MdpKind::SubgoalApproaching, Action::Forward);
   Policy oaLeft = constantPolicy(MdpKind::ObstacleAvoiding, Action::Left);
+  // A planner with saForward and oa (null: SA only).
+  LocalPlanner planner(const Policy* oa, std::vector<Vec2> subgoals, RobotPose start) const {
+    return LocalPlanner::create(scene, sensors, robot, saForward, oa, std::move(subgoals), start).value();
+  }
 };
 
 TEST(LocalPlanner, ObstacleAvoidingActsOnlyWithinTheSafeDistance) {
   Fixture f;
   // Facing the wall (x = 10) from distance 10 - x: S3/S4 read that distance.
   for (double x : {4.0, 7.0, 8.4, 8.6, 9.0, 9.4}) {
-    LocalPlanner planner = LocalPlanner::create(f.scene, f.sensors, f.robot, f.saForward, &f.oaLeft, {{2.0, 18.0}}, {x, 5.0, 0.0}).value();
+    LocalPlanner planner = f.planner(&f.oaLeft, {{2.0, 18.0}}, {x, 5.0, 0.0});
     const LocalDecision d = planner.decide();
     const bool oaExpected = 10.0 - x < 1.5;
     EXPECT_EQ(d.mdp, oaExpected ? MdpKind::ObstacleAvoiding : MdpKind::SubgoalApproaching) << x;
@@ -47,15 +51,14 @@ TEST(LocalPlanner, ObstacleAvoidingActsOnlyWithinTheSafeDistance) {
     EXPECT_NEAR(*std::min_element(d.readings.begin(), d.readings.end()), std::min(5.0, 10.0 - x), 1e-4);
   }
   // Without an OA policy SA always acts.
-  LocalPlanner saOnly = LocalPlanner::create(f.scene, f.sensors, f.robot, f.saForward, nullptr, {{2.0, 18.0}}, {9.0, 5.0, 0.0}).value();
+  LocalPlanner saOnly = f.planner(nullptr, {{2.0, 18.0}}, {9.0, 5.0, 0.0});
   EXPECT_EQ(saOnly.decide().mdp, MdpKind::SubgoalApproaching);
 }
 
 TEST(LocalPlanner, PassesSubgoalsWithinTheirTolerances) {
   Fixture f;
   // First subgoal 1.0 away (< 1.5): passed at once. The final one, 0.8 ahead, needs < 0.5.
-  LocalPlanner planner = LocalPlanner::create(f.scene, f.sensors, f.robot, f.saForward, &f.oaLeft, {{3.0, 6.0}, {2.8, 5.0}},
-                       {2.0, 5.0, 0.0}).value();
+  LocalPlanner planner = f.planner(&f.oaLeft, {{3.0, 6.0}, {2.8, 5.0}}, {2.0, 5.0, 0.0});
   EXPECT_EQ(planner.subgoalIndex(), 1u);
   EXPECT_FALSE(planner.arrived());
   // Forward moves 0.25 per decision: 0.8 -> 0.55 -> 0.30 (< 0.5: arrived).
@@ -70,10 +73,9 @@ TEST(LocalPlanner, PassesSubgoalsWithinTheirTolerances) {
   EXPECT_EQ(planner.pose(), final);
   EXPECT_EQ(planner.decisions(), 2u);
   // Intermediate subgoals use 1.5: at 1.4 from a non-final subgoal the planner moves on.
-  LocalPlanner intermediate = LocalPlanner::create(f.scene, f.sensors, f.robot, f.saForward, &f.oaLeft, {{3.4, 5.0}, {8.0, 15.0}},
-                            {2.0, 5.0, 0.0}).value();
+  LocalPlanner intermediate = f.planner(&f.oaLeft, {{3.4, 5.0}, {8.0, 15.0}}, {2.0, 5.0, 0.0});
   EXPECT_EQ(intermediate.subgoalIndex(), 1u);
-  LocalPlanner final14 = LocalPlanner::create(f.scene, f.sensors, f.robot, f.saForward, &f.oaLeft, {{3.4, 5.0}}, {2.0, 5.0, 0.0}).value();
+  LocalPlanner final14 = f.planner(&f.oaLeft, {{3.4, 5.0}}, {2.0, 5.0, 0.0});
   EXPECT_EQ(final14.subgoalIndex(), 0u);
   EXPECT_FALSE(final14.arrived());
 }
@@ -81,7 +83,7 @@ TEST(LocalPlanner, PassesSubgoalsWithinTheirTolerances) {
 TEST(LocalPlanner, ReportsTheSubgoalStateAndStopsOnCollision) {
   Fixture f;
   const Policy saRight = constantPolicy(MdpKind::SubgoalApproaching, Action::Right);
-  LocalPlanner planner = LocalPlanner::create(f.scene, f.sensors, f.robot, f.saForward, nullptr, {{5.0, 8.0}}, {5.0, 5.0, 0.0}).value();
+  LocalPlanner planner = f.planner(nullptr, {{5.0, 8.0}}, {5.0, 5.0, 0.0});
   const LocalDecision d = planner.decide();
   EXPECT_NEAR(d.subgoalDistance, 3.0, 1e-12);
   EXPECT_NEAR(d.subgoalAngle, std::acos(0.0), 1e-12);  // straight left: +pi/2
@@ -102,7 +104,7 @@ TEST(LocalPlanner, ReportsTheSubgoalStateAndStopsOnCollision) {
 TEST(LocalPlanner, CountsActionChangesAcrossBothPolicies) {
   Fixture f;
   // Forward (SA) until the wall is within 1.5, then OA turns left, then SA again...
-  LocalPlanner planner = LocalPlanner::create(f.scene, f.sensors, f.robot, f.saForward, &f.oaLeft, {{2.0, 18.0}}, {6.0, 5.0, 0.0}).value();
+  LocalPlanner planner = f.planner(&f.oaLeft, {{2.0, 18.0}}, {6.0, 5.0, 0.0});
   int previous = -1;
   std::size_t changes = 0, oa = 0;
   for (int i = 0; i < 60 && !planner.finished(); ++i) {
@@ -128,7 +130,8 @@ TEST(LocalPlanner, CreateRefusesPartsThatDoNotFit) {
   EXPECT_FALSE(LocalPlanner::create(f.scene, f.sensors, f.robot, Policy(), nullptr, goal, start).ok());
   // An OA policy trained for D_max 5 with sensors of range 8.
   const RangeSensors wide = RangeSensors::create({8.0, 5}).value();
-  const Result<LocalPlanner> mismatch = LocalPlanner::create(f.scene, wide, f.robot, f.saForward, &f.oaLeft, goal, start);
+  const Result<LocalPlanner> mismatch =
+      LocalPlanner::create(f.scene, wide, f.robot, f.saForward, &f.oaLeft, goal, start);
   ASSERT_FALSE(mismatch.ok());
   EXPECT_EQ(mismatch.code(), ErrorCode::BadArgument);
   EXPECT_NE(mismatch.message().find("sensor range"), std::string::npos) << mismatch.message();

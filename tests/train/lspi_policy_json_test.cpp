@@ -55,7 +55,9 @@ TEST(LspiPolicyJson, RoundTripIsExact) {
   const std::string dir = test::scratchDir("lspi_policy_json_roundtrip");
   for (const Policy& policy :
        {oaPolicy(1), Policy::create(MdpKind::SubgoalApproaching, saBasisSpec(), 3, awkwardWeights(45, 2)).value(),
-        Policy::create(MdpKind::ObstacleAvoiding, oaBasisSpec(SensorSettings{}, OaSettings::paper()), 3, awkwardWeights(252, 3)).value()}) {
+        Policy::create(MdpKind::ObstacleAvoiding, oaBasisSpec(SensorSettings{}, OaSettings::paper()), 3,
+                       awkwardWeights(252, 3))
+            .value()}) {
     TrainingInfo info;
     info.seed = std::numeric_limits<std::uint64_t>::max();
     info.samples = 60000;

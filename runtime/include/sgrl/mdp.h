@@ -60,9 +60,12 @@ double signedAngleTo(double heading, double dx, double dy);
 
 /// Paper Fig. 5. Also the home of D_sa for the OA comparative reward (Table 2).
 struct ArbitrationSettings {
-  double safeDistance = 1.5;        ///< D_sa: OA acts when S_min < this; world units, finite, >= 0
-  double subgoalTolerance = 1.5;    ///< move on from an intermediate subgoal within this distance; world units, finite, >= 0
-  double finalGoalTolerance = 0.5;  ///< the final goal is reached within this distance; world units, finite, >= 0
+  /// D_sa: OA acts when S_min < this; world units, finite, >= 0.
+  double safeDistance = 1.5;
+  /// Move on from an intermediate subgoal within this distance; world units, finite, >= 0.
+  double subgoalTolerance = 1.5;
+  /// The final goal is reached within this distance; world units, finite, >= 0.
+  double finalGoalTolerance = 0.5;
   /// Ok, or a BadArgument error naming the first bad field, its value and the limits.
   Status validate() const;
 };

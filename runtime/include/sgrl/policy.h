@@ -15,8 +15,8 @@
 // (editor_tools/train/policy_json.h, docs/lspi-and-mdps.md).
 //
 // Cost: one basis evaluation (15 or 86 multiplies) and three dot products per call, no
-// heap allocation (an error, which allocates its message, only on bad input). Thread safety: immutable after create(); all queries are
-// const and may run concurrently.
+// heap allocation (an error, which allocates its message, only on bad input).
+// Thread safety: immutable after create(); all queries are const and may run concurrently.
 
 #include <array>
 #include <cstddef>

@@ -25,8 +25,8 @@
 // Example:
 //     sgrl::RangeSensors sensors;                       // defaults of conventions 6
 //     sgrl::SensorReadings s = sensors.read(scene, pose, selfBody);
-//     sgrl::Result<sgrl::RangeSensors> wide = sgrl::RangeSensors::create({8.0, 5});
 //     double leftFront = s[2];                          // S3, cone [30, 0] degrees
+//     sgrl::Result<sgrl::RangeSensors> wide = sgrl::RangeSensors::create({8.0, 5});  // range 8
 
 #include <array>
 #include <vector>
