@@ -2,10 +2,11 @@
 #include "sgrl/sensors.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <numbers>
 #include <string>
+
+#include "sgrl/detail/assert.h"
 
 namespace sgrl {
 
@@ -19,10 +20,11 @@ constexpr double kConeWidth = std::numbers::pi / 6.0;  // 30 degrees
 
 Status SensorSettings::validate() const {
   if (!std::isfinite(range) || !(range > 0.0))
-    return Error{"sensor settings: range = " + std::to_string(range) + " world units; it must be finite and > 0"};
+    return Error{"sensor settings: range = " + std::to_string(range) +
+                 " world units; give a finite range > 0 (default 5)"};
   if (raysPerSensor < 1 || raysPerSensor > kMaxRaysPerSensor)
     return Error{"sensor settings: raysPerSensor = " + std::to_string(raysPerSensor) + "; give 1 to " +
-                 std::to_string(kMaxRaysPerSensor)};
+                 std::to_string(kMaxRaysPerSensor) + " rays per cone (default 5)"};
   return {};
 }
 
@@ -31,10 +33,15 @@ SensorCone sensorCone(int sensor) {
   return {left, left - kConeWidth};
 }
 
+RangeSensors::RangeSensors() : RangeSensors(SensorSettings{}) {}
+
+Result<RangeSensors> RangeSensors::create(const SensorSettings& settings) {
+  if (Status s = settings.validate(); !s) return s.error();
+  return RangeSensors(settings);
+}
+
 RangeSensors::RangeSensors(const SensorSettings& settings) : settings_(settings) {
-  assert(settings.validate().ok());
-  if (!std::isfinite(settings_.range) || !(settings_.range > 0.0)) settings_.range = SensorSettings{}.range;
-  settings_.raysPerSensor = std::clamp(settings_.raysPerSensor, 1, kMaxRaysPerSensor);
+  SGRL_ASSERT(settings.validate().ok());
 
   const int n = settings_.raysPerSensor;
   if (n == 1) {
@@ -55,7 +62,7 @@ RangeSensors::RangeSensors(const SensorSettings& settings) : settings_(settings)
 
 void RangeSensors::readRays(const PhysicsScene& scene, const RobotPose& pose, BodyId self,
                             Span<double> rayDistances, FanCastMethod method) const {
-  assert(rayDistances.size() == rayDirections_.size());
+  SGRL_ASSERT(rayDistances.size() == rayDirections_.size());
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   std::array<Vec2, kMaxRays> world;
   for (std::size_t k = 0; k < rayDirections_.size(); ++k) {
