@@ -9,17 +9,13 @@
 
 #include "bake/bundled_policies.h"
 #include "bake/sha256.h"
+#include "import/import_text.h"
 #include "train/policy_json.h"
 
 namespace sgrl::tools {
 namespace {
 
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
+using detail::formatNumber;
 
 const char* downsamplePolicyName(DownsamplePolicy policy) {
   switch (policy) {

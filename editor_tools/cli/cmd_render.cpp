@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.h"
+#include "import/import_text.h"
 #include "map_source.h"
 #include "render/canvas.h"
 #include "render/figure.h"
@@ -20,6 +21,8 @@
 
 namespace sgrl::cli {
 namespace {
+
+using tools::detail::formatNumber;
 
 /// What layers draw from, computed on first use so a grid-only render stays cheap.
 class RenderData {
@@ -157,23 +160,11 @@ const Layer* findLayer(const std::string& name) {
   return nullptr;
 }
 
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
-std::string trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string::npos) return {};
-  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
-}
-
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
   std::string part;
   std::istringstream in(text);
-  while (std::getline(in, part, separator)) parts.push_back(trim(part));
+  while (std::getline(in, part, separator)) parts.emplace_back(tools::detail::trim(part));
   if (!text.empty() && text.back() == separator) parts.emplace_back();
   return parts;
 }

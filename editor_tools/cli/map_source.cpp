@@ -5,14 +5,12 @@
 #include <filesystem>
 #include <sstream>
 
+#include "import/import_text.h"
+
 namespace sgrl::cli {
 namespace {
 
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
+using tools::detail::formatNumber;
 
 Result<tools::DownsamplePolicy> parsePolicy(const std::string& name) {
   if (name == "any") return tools::DownsamplePolicy::AnyBlocked;

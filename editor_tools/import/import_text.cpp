@@ -91,4 +91,11 @@ std::string quoted(std::string_view text) {
   return shown + "'";
 }
 
+std::string formatNumber(double value) {
+  std::ostringstream out;
+  out.precision(12);
+  out << value;
+  return out.str();
+}
+
 }  // namespace sgrl::tools::detail

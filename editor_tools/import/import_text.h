@@ -35,6 +35,9 @@ std::string lowerExtension(const std::string& path);
 std::string parentFolder(const std::string& path);
 /// base joined with a relative path; absolute paths are returned unchanged.
 std::string resolveRelative(const std::string& base, const std::string& relative);
+/// A number for messages and reports: up to 12 significant digits, so a value the user typed
+/// reads back as typed (0.1, not 0.10000000000000001; 0.1234567, not 0.123457).
+std::string formatNumber(double value);
 /// A short, printable excerpt of untrusted text for error messages.
 std::string quoted(std::string_view text);
 
