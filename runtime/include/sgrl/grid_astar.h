@@ -7,39 +7,33 @@
 // size, a query allocates nothing (beyond growing the caller's result vector).
 // Thread safety: the grid is only read; use one workspace per thread.
 
-#include <cstdint>
-#include <vector>
+#include <cstddef>
+#include <memory>
 
 #include "sgrl/grid.h"
 #include "sgrl/grid_path.h"
 
 namespace sgrl {
 
-/// Reusable per-thread scratch memory of gridAStar. Not shareable between threads.
+namespace detail {
+struct GridAStarState;
+}
+
+/// Reusable per-thread scratch memory of gridAStar (per-cell arrays reset by a
+/// generation stamp and a binary heap; its layout is private). Not shareable between
+/// threads. Movable, not copyable.
 class GridAStarWorkspace {
  public:
-  GridAStarWorkspace() = default;
+  GridAStarWorkspace() noexcept;
+  ~GridAStarWorkspace();
+  GridAStarWorkspace(GridAStarWorkspace&&) noexcept;
+  GridAStarWorkspace& operator=(GridAStarWorkspace&&) noexcept;
   /// Cells expanded by the last query (for statistics).
-  std::size_t expandedCount() const { return expanded_; }
+  std::size_t expandedCount() const;
 
  private:
   friend PathStatus gridAStar(const Grid&, Cell, Cell, GridAStarWorkspace&, GridPath&, int);
-  struct Node {
-    double g;
-    std::uint32_t stamp;
-    std::uint8_t parentMove;  // direction index 0..7 of the move that reached the cell
-    std::uint8_t closed;
-  };
-  struct HeapEntry {
-    double f;
-    double g;
-    std::uint32_t cell;
-  };
-  void prepare(std::size_t cellCount);
-  std::vector<Node> nodes_;
-  std::vector<HeapEntry> heap_;
-  std::uint32_t stamp_ = 0;
-  std::size_t expanded_ = 0;
+  std::unique_ptr<detail::GridAStarState> state_;  // created by the first query
 };
 
 /// Shortest path from start to goal on grid (cells). A blocked start or goal is snapped

@@ -43,16 +43,6 @@ inline constexpr int kDefaultSnapRadius = 3;
 /// order from the bottom-left. nullopt when there is none.
 std::optional<Cell> snapToFreeCell(const Grid& grid, Cell cell, int radius);
 
-/// The common start of every path query: resets out, then snaps start and goal
-/// (snapToFreeCell with snapRadius, negative = 0) into out.start / out.goal.
-/// Returns false with out.status = StartBlocked or GoalBlocked when one cannot be
-/// snapped; true when the search should go on from out.start to out.goal.
-bool beginPathQuery(const Grid& grid, Cell start, Cell goal, int snapRadius, GridPath& out);
-
-/// Answers a query whose snapped start and goal are directly h-reachable: waypoints
-/// [start, goal] ([start] when they are equal), their octile length, status Found.
-PathStatus setDirectPath(GridPath& out);
-
 /// Exact octile length of a waypoint sequence, summed segment by segment.
 double waypointLength(const std::vector<Cell>& waypoints);
 

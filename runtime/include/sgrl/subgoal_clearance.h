@@ -27,6 +27,8 @@
 
 namespace sgrl {
 
+class RepairableSubgoalGraph;
+
 /// Definition 1 on grid (out of bounds = blocked).
 bool isSubgoalCell(const Grid& grid, int x, int y);
 
@@ -69,6 +71,7 @@ class SubgoalClearance {
   std::size_t memoryBytes() const;
 
  private:
+  friend class RepairableSubgoalGraph;  // edits codes and clearances in place after grid edits
   // A cell's code and clearances side by side: a scan step reads both, so one cache
   // line instead of two (query connects are dominated by these reads).
   struct Clearances {

@@ -12,7 +12,9 @@
 // Thread safety: a built graph is immutable; any number of threads may call the
 // const query functions at once, each with its own SubgoalQueryWorkspace.
 
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "sgrl/grid.h"
@@ -24,34 +26,28 @@
 namespace sgrl {
 
 class SubgoalGraph;
+class RepairableSubgoalGraph;
+namespace detail {
+struct SubgoalQueryState;
+}
 
-/// Per-thread scratch memory of SubgoalGraph queries: node arrays reset by a
-/// generation stamp and a binary heap. After the first query on a graph, queries
-/// allocate nothing except when the caller's result vector must grow.
+/// Per-thread scratch memory of SubgoalGraph and RepairableSubgoalGraph queries (node
+/// arrays reset by a generation stamp and a binary heap; its layout is private). After
+/// the first query on a graph, queries allocate nothing except when the caller's result
+/// vector must grow. Movable, not copyable.
 class SubgoalQueryWorkspace {
  public:
+  SubgoalQueryWorkspace() noexcept;
+  ~SubgoalQueryWorkspace();
+  SubgoalQueryWorkspace(SubgoalQueryWorkspace&&) noexcept;
+  SubgoalQueryWorkspace& operator=(SubgoalQueryWorkspace&&) noexcept;
   /// Graph nodes expanded by the last query (for statistics).
-  std::size_t expandedCount() const { return expanded_; }
+  std::size_t expandedCount() const;
 
  private:
   friend class SubgoalGraph;
-  struct Node {
-    double g;
-    std::uint32_t parent;
-    std::uint32_t openStamp;    // g and parent valid for this query
-    std::uint32_t closedStamp;  // expanded in this query
-    std::uint32_t goalStamp;    // direct-h-reachable from the goal in this query
-  };
-  struct HeapEntry {
-    double f;
-    double g;
-    std::uint32_t node;
-  };
-  void prepare(std::size_t nodeCount);
-  std::vector<Node> nodes_;
-  std::vector<HeapEntry> heap_;  // storage of the search heap (its size lives in the search)
-  std::uint32_t stamp_ = 0;
-  std::size_t expanded_ = 0;
+  friend class RepairableSubgoalGraph;
+  std::unique_ptr<detail::SubgoalQueryState> state_;  // created by the first query
 };
 
 class SubgoalGraph {

@@ -26,27 +26,15 @@
 #include "sgrl/grid.h"
 #include "sgrl/grid_path.h"
 #include "sgrl/result.h"
+#include "sgrl/subgoal_clearance.h"
+#include "sgrl/subgoal_graph.h"
 
 namespace sgrl {
 
-/// Per-thread scratch memory of RepairableSubgoalGraph::findPath (stamped node arrays,
-/// a binary heap); allocation-free after warm-up unless the graph grows.
-class RepairQueryWorkspace {
- private:
-  friend class RepairableSubgoalGraph;
-  struct Node {
-    double g;
-    std::uint32_t parent;
-    std::uint32_t openStamp, closedStamp, goalStamp;
-  };
-  struct HeapEntry {
-    double f, g;
-    std::uint32_t node;
-  };
-  std::vector<Node> nodes_;
-  std::vector<HeapEntry> heap_;
-  std::uint32_t stamp_ = 0;
-};
+/// Per-thread scratch memory of RepairableSubgoalGraph::findPath: the workspace of the
+/// simple graph's query (the same search runs on both); allocation-free after warm-up
+/// unless the graph grows.
+using RepairQueryWorkspace = SubgoalQueryWorkspace;
 
 /// What the last repair touched (for statistics and tests).
 struct RepairStats {
@@ -68,7 +56,7 @@ class RepairableSubgoalGraph {
   void setCells(CellRect rect, bool blocked);
   const RepairStats& lastRepair() const { return stats_; }
 
-  std::size_t subgoalCount() const { return slotCells_.size() - freeSlots_.size(); }
+  std::size_t subgoalCount() const { return clearance_.subgoals().size() - freeSlots_.size(); }
   std::size_t edgeCount() const { return directedEdges_ / 2; }
   /// Subgoal cells in row-major order from the bottom-left.
   std::vector<Cell> subgoalCells() const;
@@ -85,19 +73,14 @@ class RepairableSubgoalGraph {
   }
 
  private:
-  static constexpr std::uint32_t kFreeCell = 0xFFFFFFFFu;
-  static constexpr std::uint32_t kBlockedCell = 0xFFFFFFFEu;
-  struct Clearances {
-    std::uint16_t moves[4];  // E, N, W, S
-  };
+  static constexpr std::uint32_t kFreeCell = SubgoalClearance::kFreeCell;
+  static constexpr std::uint32_t kBlockedCell = SubgoalClearance::kBlockedCell;
   std::size_t index(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(grid_.width()) + static_cast<std::size_t>(x);
   }
-  std::uint32_t code(int x, int y) const {
-    return grid_.inBounds(x, y) ? codes_[index(x, y)] : kBlockedCell;
-  }
+  std::uint32_t code(int x, int y) const { return clearance_.code(x, y); }
   bool passable(int x, int y) const { return code(x, y) == kFreeCell; }
-  bool free(int x, int y) const { return code(x, y) != kBlockedCell; }
+  bool free(int x, int y) const { return clearance_.free(x, y); }
   std::uint32_t classify(int x, int y) const;  // kBlockedCell, kFreeCell or 0 (subgoal)
   void computeClearanceRow(int y, int xFrom, int xTo);
   void computeClearanceColumn(int x, int yFrom, int yTo);
@@ -106,14 +89,16 @@ class RepairableSubgoalGraph {
   void removeDirected(std::uint32_t from, std::uint32_t to);
   void markRescan(std::uint32_t slot);
   void walkBackDiagonal(int x, int y, int direction);
-  template <class Visit>
-  void forEachDirectHReachable(Cell s, Visit&& visit) const;
-  bool directHReachable(Cell a, Cell b) const;
+  // In-place edits of clearance_ (this class is a friend of SubgoalClearance).
+  std::uint32_t& cellCode(std::size_t i) { return clearance_.clearances_[i].code; }
+  std::uint16_t* cellMoves(std::size_t i) { return clearance_.clearances_[i].moves; }
+  std::vector<Cell>& slotCells() { return clearance_.subgoals_; }
+  const std::vector<Cell>& slotCells() const { return clearance_.subgoals_; }
 
   Grid grid_;
-  std::vector<std::uint32_t> codes_;  // per cell: slot id, kFreeCell or kBlockedCell
-  std::vector<Clearances> clearances_;
-  std::vector<Cell> slotCells_;                     // per slot; free slots hold {-1, -1}
+  // Cell codes (slot id, kFreeCell or kBlockedCell) and clearances, edited in place by
+  // repairs; its subgoals() are the slot cells (a free slot holds {-1, -1}).
+  SubgoalClearance clearance_;
   std::vector<std::vector<std::uint32_t>> adjacency_;  // per slot
   std::vector<std::uint32_t> freeSlots_;
   std::size_t directedEdges_ = 0;

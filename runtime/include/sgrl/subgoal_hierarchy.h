@@ -35,7 +35,9 @@
 // Thread safety: a built hierarchy is immutable; any number of threads may query it at
 // once, each with its own SubgoalHierarchyWorkspace.
 
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "sgrl/grid.h"
@@ -46,78 +48,27 @@
 namespace sgrl {
 
 class SubgoalHierarchy;
+namespace detail {
+struct SubgoalHierarchyState;
+struct SubgoalHierarchyQuery;
+}  // namespace detail
 
 /// Per-thread scratch memory of SubgoalHierarchy queries (node arrays reset by a
-/// generation stamp, two heaps, the seeds). After the first query on a hierarchy,
-/// queries allocate nothing except when the caller's result vector must grow.
+/// generation stamp, two heaps, the seeds; its layout is private). After the first query
+/// on a hierarchy, queries allocate nothing except when the caller's result vector must
+/// grow. Movable, not copyable.
 class SubgoalHierarchyWorkspace {
  public:
+  SubgoalHierarchyWorkspace() noexcept;
+  ~SubgoalHierarchyWorkspace();
+  SubgoalHierarchyWorkspace(SubgoalHierarchyWorkspace&&) noexcept;
+  SubgoalHierarchyWorkspace& operator=(SubgoalHierarchyWorkspace&&) noexcept;
   /// Nodes settled by the last query, both directions (for statistics).
-  std::size_t expandedCount() const { return expanded_; }
+  std::size_t expandedCount() const;
 
  private:
   friend class SubgoalHierarchy;
-  struct Side {
-    double distance;
-    std::uint32_t parentEdge;  // upward edge that reached the node, or kSeedFlag | seed slot
-    std::uint32_t stamp;       // distance valid in this query
-  };
-  static constexpr std::uint32_t kSeedFlag = 0x80000000u;
-  /// Marks the goal side's local contacts by subgoal id (local-only routes).
-  struct GoalContactMark {
-    std::uint32_t stamp;
-    double cost;
-  };
-  struct Node {
-    Side side[2];  // 0 = from the start, 1 = from the goal
-  };
-  struct HeapEntry {
-    double distance;
-    std::uint32_t node;
-  };
-  /// How a seed of one side (a global node reached straight from the start or goal
-  /// connection) was reached: through a local subgoal and a two-level edge, or directly.
-  struct Seed {
-    std::uint32_t via;      // local subgoal id passed, or none
-    std::uint32_t viaEdge;  // two-level edge from via to the node's subgoal
-  };
-  /// A subgoal directly h-reachable from the start (goal), any level.
-  struct Contact {
-    std::uint32_t subgoal;
-    double cost;
-  };
-  /// Distance-table search: a global node of one side's frontier, its cheapest cost
-  /// from the start (to the goal), how that was reached, and its octile lower bound on
-  /// any route through it.
-  struct FrontierEntry {
-    std::uint32_t node;
-    std::uint32_t via;      // local subgoal passed, or none
-    std::uint32_t viaEdge;  // two-level edge from via to the node's subgoal
-    Cell cell;
-    double cost;
-    double bound;
-  };
-  /// Local-only route (no global subgoal): start side contact a, goal side contact b.
-  struct LocalRoute {
-    double cost;
-    std::uint32_t a, b;
-  };
-  std::vector<FrontierEntry> frontier_[2];
-  void prepare(std::size_t nodeCount, std::size_t subgoalCount);
-  std::vector<Node> nodes_;
-  std::vector<GoalContactMark> goalContacts_;
-  std::vector<HeapEntry> heap_[2];
-  std::vector<Seed> seeds_[2];
-  std::vector<Contact> contacts_[2];
-  std::vector<std::uint32_t> chain_;
-  struct ExpandFrame {
-    std::uint32_t value;  // upward edge index, or node to emit
-    std::uint8_t kind;    // 0 = edge low to high, 1 = edge high to low, 2 = emit node
-  };
-  std::vector<ExpandFrame> stack_;
-  TwoLevelQueryWorkspace twoLevel_;  // its expansion stack for the two-level graph's added edges
-  std::uint32_t stamp_ = 0;
-  std::size_t expanded_ = 0;
+  std::unique_ptr<detail::SubgoalHierarchyState> state_;  // created by the first query
 };
 
 /// How a SubgoalHierarchy answers queries.
@@ -192,6 +143,7 @@ class SubgoalHierarchy {
 
  private:
   friend class NavGraphCodec;  // writes and reads the arrays of a baked asset (runtime/src/asset)
+  friend struct detail::SubgoalHierarchyQuery;  // the query (runtime/src/subgoal/subgoal_hierarchy_query.h)
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   /// An edge from a node to a node of higher rank.
   struct UpEdge {
@@ -207,28 +159,8 @@ class SubgoalHierarchy {
   // its bound exceeds the best route by more than this (cells), so rounding never skips
   // a shorter route (distinct lengths below 1e5 cells differ by more than 1e-6).
   static constexpr double kBoundSlack = 1e-7;
-  PathStatus findPathInHierarchy(Cell start, Cell goal, SubgoalHierarchyWorkspace& ws, GridPath& out) const;
-  PathStatus findPathInTable(Cell start, Cell goal, SubgoalHierarchyWorkspace& ws, GridPath& out) const;
   void buildDistanceTable();
-  /// Cheapest route from the start contacts to the goal contacts through local subgoals
-  /// alone (a == b, or a-b a two-level edge between locals) among those no longer than
-  /// bound (cells); cost +inf when none. Marks the goal side's local contacts in ws.
-  SubgoalHierarchyWorkspace::LocalRoute bestLocalRoute(SubgoalHierarchyWorkspace& ws, Cell start, Cell goal,
-                                                       double bound) const;
-  void appendLocalRoute(const SubgoalHierarchyWorkspace::LocalRoute& route, Cell start, SubgoalHierarchyWorkspace& ws,
-                        std::vector<Cell>& out) const;
-  /// The waypoints after the start up to a start-side seed node (through its local
-  /// subgoal via, if any; the start itself is not repeated), and after a goal-side seed
-  /// node on to its via.
-  void appendSeedToStart(Cell start, std::uint32_t node, std::uint32_t via, std::uint32_t viaEdge,
-                         SubgoalHierarchyWorkspace& ws, std::vector<Cell>& out) const;
-  void appendSeedToGoal(std::uint32_t via, std::uint32_t viaEdge, SubgoalHierarchyWorkspace& ws,
-                        std::vector<Cell>& out) const;
   void chooseSearch();
-  void connect(Cell cell, std::uint32_t code, int side, SubgoalHierarchyWorkspace& ws) const;
-  void appendEdge(std::uint32_t edge, bool highToLow, SubgoalHierarchyWorkspace& ws, std::vector<Cell>& out) const;
-  void appendTwoLevelEdge(std::uint32_t from, std::uint32_t to, SubgoalHierarchyWorkspace& ws,
-                          std::vector<Cell>& out) const;
 
   TwoLevelSubgoalGraph twoLevel_;
   std::vector<std::uint32_t> nodeOfSubgoal_;  // per subgoal: its node, kNone for a local one

@@ -25,10 +25,11 @@
 // Thread safety: a built graph is immutable; any number of threads may call the const
 // queries at once, each with its own TwoLevelQueryWorkspace.
 
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
-#include "sgrl/detail/portability.h"
 #include "sgrl/grid.h"
 #include "sgrl/grid_path.h"
 #include "sgrl/result.h"
@@ -37,63 +38,29 @@
 namespace sgrl {
 
 class TwoLevelSubgoalGraph;
+namespace detail {
+struct TwoLevelQueryState;
+struct TwoLevelQuery;
+struct SubgoalHierarchyQuery;
+}  // namespace detail
 
-/// Per-thread scratch memory of TwoLevelSubgoalGraph queries: node arrays reset by a
-/// generation stamp, a 4-ary heap and the goal's connection (cached while the same
-/// goal is queried again on the same graph). After the first query on a graph, queries
-/// allocate nothing except when the caller's result vector must grow.
+/// Per-thread scratch memory of TwoLevelSubgoalGraph queries (node arrays reset by a
+/// generation stamp, a 4-ary heap and the goal's connection, cached while the same goal
+/// is queried again on the same graph; its layout is private). After the first query on
+/// a graph, queries allocate nothing except when the caller's result vector must grow.
+/// Movable, not copyable.
 class TwoLevelQueryWorkspace {
  public:
+  TwoLevelQueryWorkspace() noexcept;
+  ~TwoLevelQueryWorkspace();
+  TwoLevelQueryWorkspace(TwoLevelQueryWorkspace&&) noexcept;
+  TwoLevelQueryWorkspace& operator=(TwoLevelQueryWorkspace&&) noexcept;
   /// Graph nodes expanded by the last query (for statistics).
-  std::size_t expandedCount() const { return expanded_; }
+  std::size_t expandedCount() const;
 
  private:
   friend class TwoLevelSubgoalGraph;
-  friend class SubgoalHierarchy;  // expands two-level edges inside its own answers
-  /// Everything the search reads of a node, in one aligned 32-byte record: its query
-  /// state, plus a copy of its cell and edge ranges from the graph. The search touches
-  /// nodes all over the graph, so one cache line per node is what matters; when a node is
-  /// queued its line is already loaded and the start of its edge list can be prefetched.
-  struct alignas(32) NodeState {
-    double g;                 // +inf until reached; valid when stamp is this query's
-    std::uint32_t stamp;      // query that last touched the node (else g, info are stale)
-    std::uint32_t info;       // bit 0: expanded; bits 1..31: goal-link slot + 1 (0: none)
-    std::uint32_t firstEdge;  // graph offsets_[id]
-    std::uint32_t globalEnd;  // graph globalEnds_[id]
-    std::uint32_t localEnd;   // local subgoal: offsets_[id + 1]; global one: globalEnd
-    std::uint16_t x, y;       // its cell
-  };
-  /// Written only when a node's g improves, read when the path is traced back.
-  struct NodeParent {
-    std::uint32_t parent;
-    std::uint32_t parentEdge;  // directed edge index that reached the node, or none
-  };
-  /// A node's cheapest link to the goal: cost, and the local subgoal it passes (or none)
-  /// with the directed edge from that subgoal to the node.
-  struct GoalLink {
-    std::uint32_t node;
-    std::uint32_t via;
-    std::uint32_t viaEdge;
-    double cost;
-  };
-  /// Open-list key (detail::QuadKeyHeap): f's bits, h as float bits (ties toward
-  /// larger g), node id; one unsigned 128-bit integer so that one compare orders two.
-  using HeapKey = detail::UInt128;
-  std::vector<NodeState> states_;
-  std::vector<NodeParent> parents_;
-  std::vector<HeapKey> heap_;  // storage of the search heap (its size lives in the search)
-  std::vector<GoalLink> goalLinks_;
-  std::vector<std::uint32_t> reversedPath_;
-  struct ExpandFrame {
-    std::uint32_t value;  // edge index, or cell to emit (x | y << 16)
-    std::uint8_t kind;    // 0 = edge forward, 1 = edge reversed, 2 = emit subgoal
-  };
-  std::vector<ExpandFrame> expandStack_;
-  std::uint32_t stamp_ = 0;
-  std::size_t expanded_ = 0;
-  std::uint64_t layoutSerial_ = 0;       // graph whose layout states_ copies (0: none)
-  std::uint64_t cachedGraphSerial_ = 0;  // graph whose goal links goalLinks_ holds (0: none)
-  Cell cachedGoal_{-1, -1};
+  std::unique_ptr<detail::TwoLevelQueryState> state_;  // created by the first query
 };
 
 class TwoLevelSubgoalGraph {
@@ -146,6 +113,8 @@ class TwoLevelSubgoalGraph {
   friend class NavGraphCodec;  // writes and reads the arrays of a baked asset (runtime/src/asset)
   friend class TwoLevelBuilder;
   friend class SubgoalHierarchy;  // builds its contraction hierarchy on the global level
+  friend struct detail::TwoLevelQuery;          // the query's steps (runtime/src/subgoal/two_level_query.h)
+  friend struct detail::SubgoalHierarchyQuery;  // the hierarchy's query reads the levels
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   /// One directed edge: target id and its cell (uint16 fits kMaxSide).
   struct Edge {
@@ -155,11 +124,6 @@ class TwoLevelSubgoalGraph {
   std::uint32_t findEdge(std::uint32_t from, std::uint32_t to) const;
   /// A serial no other graph of this process has (workspaces key their caches on it).
   static std::uint64_t newSerial();
-  /// Starts a query in ws: new stamp, empty heap, node records of this graph.
-  void prepare(TwoLevelQueryWorkspace& ws) const;
-  void linkGoal(Cell goal, std::uint32_t goalCode, TwoLevelQueryWorkspace& ws) const;
-  void appendMidpoints(std::uint32_t edge, bool reversed, std::vector<TwoLevelQueryWorkspace::ExpandFrame>& stack,
-                       std::vector<Cell>& out) const;
 
   Grid grid_;
   SubgoalClearance clearance_;

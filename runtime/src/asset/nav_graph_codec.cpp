@@ -5,6 +5,7 @@
 #include <string>
 
 #include "sgrl/octile.h"
+#include "subgoal/subgoal_hierarchy_query.h"
 
 namespace sgrl {
 namespace {
@@ -12,8 +13,8 @@ namespace {
 using asset::ByteReader;
 using asset::ByteWriter;
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-// The hierarchy query tags seeds with this bit in edge indices (SubgoalHierarchyWorkspace).
-constexpr std::uint64_t kSeedFlag = 0x80000000u;
+// The hierarchy query tags seeds with this bit in edge indices, so fewer edges fit.
+constexpr std::uint64_t kSeedFlag = detail::SubgoalHierarchyState::kSeedFlag;
 
 // Search codes in the SGHI section (independent of the enum's order in the header).
 constexpr std::uint32_t kSearchHierarchy = 1;

@@ -1,10 +1,14 @@
 #include "sgrl/grid_astar.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
+#include <vector>
 
 #include "sgrl/octile.h"
+#include "search/path_query.h"
 #include "search/search_heap_order.h"
+#include "search/workspace_state.h"
 
 namespace sgrl {
 namespace {
@@ -15,21 +19,50 @@ double moveCost(int direction) { return direction < 4 ? 1.0 : kSqrt2; }
 
 }  // namespace
 
-void GridAStarWorkspace::prepare(std::size_t cellCount) {
-  if (nodes_.size() != cellCount) {
-    nodes_.assign(cellCount, Node{0.0, 0, 0, 0});
-    stamp_ = 0;
-  }
-  if (++stamp_ == 0) {  // wrapped: old stamps could alias, clear them once
-    for (Node& node : nodes_) node.stamp = 0;
-    stamp_ = 1;
-  }
-  heap_.clear();
-  expanded_ = 0;
-}
+namespace detail {
 
-PathStatus gridAStar(const Grid& grid, Cell start, Cell goal, GridAStarWorkspace& ws, GridPath& out,
+/// What GridAStarWorkspace hides: per-cell records reset by a generation stamp, and the heap.
+struct GridAStarState {
+  struct Node {
+    double g;
+    std::uint32_t stamp;
+    std::uint8_t parentMove;  // direction index 0..7 of the move that reached the cell
+    std::uint8_t closed;
+  };
+  struct HeapEntry {
+    double f;
+    double g;
+    std::uint32_t cell;
+  };
+  void prepare(std::size_t cellCount) {
+    if (nodes.size() != cellCount) {
+      nodes.assign(cellCount, Node{0.0, 0, 0, 0});
+      stamp = 0;
+    }
+    if (++stamp == 0) {  // wrapped: old stamps could alias, clear them once
+      for (Node& node : nodes) node.stamp = 0;
+      stamp = 1;
+    }
+    heap.clear();
+    expanded = 0;
+  }
+  std::vector<Node> nodes;
+  std::vector<HeapEntry> heap;
+  std::uint32_t stamp = 0;
+  std::size_t expanded = 0;
+};
+
+}  // namespace detail
+
+GridAStarWorkspace::GridAStarWorkspace() noexcept = default;
+GridAStarWorkspace::~GridAStarWorkspace() = default;
+GridAStarWorkspace::GridAStarWorkspace(GridAStarWorkspace&&) noexcept = default;
+GridAStarWorkspace& GridAStarWorkspace::operator=(GridAStarWorkspace&&) noexcept = default;
+std::size_t GridAStarWorkspace::expandedCount() const { return state_ ? state_->expanded : 0; }
+
+PathStatus gridAStar(const Grid& grid, Cell start, Cell goal, GridAStarWorkspace& workspace, GridPath& out,
                      int snapRadius) {
+  detail::GridAStarState& ws = detail::stateOf(workspace.state_);
   if (!beginPathQuery(grid, start, goal, snapRadius, out)) return out.status;
   start = out.start;
   goal = out.goal;
@@ -37,9 +70,9 @@ PathStatus gridAStar(const Grid& grid, Cell start, Cell goal, GridAStarWorkspace
   const int width = grid.width(), height = grid.height();
   const std::uint8_t* blocked = grid.cells().data();
   ws.prepare(grid.cellCount());
-  auto& nodes = ws.nodes_;
-  auto& heap = ws.heap_;
-  const std::uint32_t stamp = ws.stamp_;
+  auto& nodes = ws.nodes;
+  auto& heap = ws.heap;
+  const std::uint32_t stamp = ws.stamp;
   const auto cellIndex = [width](int x, int y) { return static_cast<std::uint32_t>(y * width + x); };
   const auto isFree = [&](int x, int y) {
     return x >= 0 && y >= 0 && x < width && y < height && blocked[y * width + x] == 0;
@@ -54,10 +87,10 @@ PathStatus gridAStar(const Grid& grid, Cell start, Cell goal, GridAStarWorkspace
     std::pop_heap(heap.begin(), heap.end(), HeapOrder{});
     const auto entry = heap.back();
     heap.pop_back();
-    GridAStarWorkspace::Node& node = nodes[entry.cell];
+    detail::GridAStarState::Node& node = nodes[entry.cell];
     if (node.closed || entry.g > node.g) continue;  // stale heap entry
     node.closed = 1;
-    ++ws.expanded_;
+    ++ws.expanded;
     if (entry.cell == goalIndex) {
       reached = true;
       break;
@@ -76,7 +109,7 @@ PathStatus gridAStar(const Grid& grid, Cell start, Cell goal, GridAStarWorkspace
       const int nx = x + kDirectionDx[d], ny = y + kDirectionDy[d];
       const std::uint32_t next = cellIndex(nx, ny);
       const double g = entry.g + moveCost(d);
-      GridAStarWorkspace::Node& successor = nodes[next];
+      detail::GridAStarState::Node& successor = nodes[next];
       if (successor.stamp == stamp && (successor.closed || g >= successor.g)) continue;
       successor = {g, stamp, static_cast<std::uint8_t>(d), 0};
       heap.push_back({g + octileDistance(nx - goal.x, ny - goal.y), g, next});

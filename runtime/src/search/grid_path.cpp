@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "sgrl/octile.h"
+#include "search/path_query.h"
 
 namespace sgrl {
 

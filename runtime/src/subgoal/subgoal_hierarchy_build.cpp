@@ -8,6 +8,7 @@
 
 #include "sgrl/octile.h"
 #include "sgrl/subgoal_hierarchy.h"
+#include "subgoal/subgoal_hierarchy_query.h"
 
 namespace sgrl {
 namespace {
@@ -276,7 +277,7 @@ Result<SubgoalHierarchy> SubgoalHierarchy::build(const Grid& planningGrid, const
   }
 
   const bool contracted = settings.search != HierarchySearch::TwoLevel && Builder(hierarchy).run() &&
-                          hierarchy.up_.size() < SubgoalHierarchyWorkspace::kSeedFlag;
+                          hierarchy.up_.size() < detail::SubgoalHierarchyState::kSeedFlag;
   hierarchy.search_ = contracted ? HierarchySearch::Hierarchy : HierarchySearch::TwoLevel;
   if (contracted && settings.search == HierarchySearch::Automatic) hierarchy.chooseSearch();
   if (hierarchy.search_ == HierarchySearch::TwoLevel) {

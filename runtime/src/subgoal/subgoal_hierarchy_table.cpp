@@ -7,6 +7,8 @@
 
 #include "sgrl/octile.h"
 #include "sgrl/subgoal_hierarchy.h"
+#include "subgoal/subgoal_hierarchy_query.h"
+#include "subgoal/two_level_query.h"
 
 namespace sgrl {
 namespace {
@@ -96,16 +98,18 @@ void SubgoalHierarchy::buildDistanceTable() {
   }
 }
 
-PathStatus SubgoalHierarchy::findPathInTable(Cell start, Cell goal, SubgoalHierarchyWorkspace& ws,
-                                             GridPath& out) const {
-  const auto& tl = twoLevel_;
-  const std::size_t count = subgoalOfNode_.size();
+namespace detail {
+
+PathStatus SubgoalHierarchyQuery::findPathInTable(const SubgoalHierarchy& h, Cell start, Cell goal,
+                                                  SubgoalHierarchyState& ws, GridPath& out) {
+  const auto& tl = h.twoLevel_;
+  const std::size_t count = h.subgoalOfNode_.size();
   ws.prepare(count, tl.subgoalCount());
-  const std::uint32_t stamp = ws.stamp_;
-  connect(start, tl.clearance_.code(start.x, start.y), 0, ws);
-  connect(goal, tl.clearance_.code(goal.x, goal.y), 1, ws);
+  const std::uint32_t stamp = ws.stamp;
+  connect(h, start, tl.clearance_.code(start.x, start.y), 0, ws);
+  connect(h, goal, tl.clearance_.code(goal.x, goal.y), 1, ws);
   const Cell ends[2] = {start, goal};
-  using FrontierEntry = SubgoalHierarchyWorkspace::FrontierEntry;
+  using FrontierEntry = SubgoalHierarchyState::FrontierEntry;
 
   // A first route, to prune by: on each side the contact that looks best (least cost +
   // octile distance on to the other end), lifted to the best-looking global node if it is
@@ -122,9 +126,9 @@ PathStatus SubgoalHierarchy::findPathInTable(Cell start, Cell goal, SubgoalHiera
       seed[side] = {node, via, viaEdge, cell, cost, bound};
       seeded[side] = true;
     };
-    const SubgoalHierarchyWorkspace::Contact* first = nullptr;
+    const SubgoalHierarchyState::Contact* first = nullptr;
     double firstBound = kInfinity;
-    for (const auto& contact : ws.contacts_[side]) {
+    for (const auto& contact : ws.contacts[side]) {
       const double bound = contact.cost + octileDistance(tl.cells_[contact.subgoal], other);
       if (bound < firstBound) {
         firstBound = bound;
@@ -133,14 +137,14 @@ PathStatus SubgoalHierarchy::findPathInTable(Cell start, Cell goal, SubgoalHiera
     }
     if (first == nullptr) continue;
     if (tl.global_[first->subgoal]) {
-      consider(nodeOfSubgoal_[first->subgoal], first->cost, kNone, kNone, tl.cells_[first->subgoal]);
+      consider(h.nodeOfSubgoal_[first->subgoal], first->cost, h.kNone, h.kNone, tl.cells_[first->subgoal]);
       continue;
     }
     const Cell at = tl.cells_[first->subgoal];
     for (std::uint32_t e = tl.offsets_[first->subgoal]; e < tl.globalEnds_[first->subgoal]; ++e) {
       const auto& edge = tl.edges_[e];
       const Cell there{edge.x, edge.y};
-      consider(nodeOfSubgoal_[edge.target], first->cost + octileDistance(at, there), first->subgoal, e, there);
+      consider(h.nodeOfSubgoal_[edge.target], first->cost + octileDistance(at, there), first->subgoal, e, there);
     }
   }
   double best = kInfinity;
@@ -148,7 +152,7 @@ PathStatus SubgoalHierarchy::findPathInTable(Cell start, Cell goal, SubgoalHiera
   bool viaTable = false;
   if (seeded[0] && seeded[1]) {
     const double d =
-        seed[0].cost + tableDistance_[static_cast<std::size_t>(seed[0].node) * count + seed[1].node] + seed[1].cost;
+        seed[0].cost + h.tableDistance_[static_cast<std::size_t>(seed[0].node) * count + seed[1].node] + seed[1].cost;
     if (d < best) {
       best = d;
       bestFrom = seed[0];
@@ -156,7 +160,7 @@ PathStatus SubgoalHierarchy::findPathInTable(Cell start, Cell goal, SubgoalHiera
       viaTable = true;
     }
   }
-  const SubgoalHierarchyWorkspace::LocalRoute localRoute = bestLocalRoute(ws, start, goal, best + kBoundSlack);
+  const SubgoalHierarchyState::LocalRoute localRoute = bestLocalRoute(h, ws, start, goal, best + h.kBoundSlack);
   if (localRoute.cost <= best) {
     best = localRoute.cost;
     viaTable = false;
@@ -167,12 +171,12 @@ PathStatus SubgoalHierarchy::findPathInTable(Cell start, Cell goal, SubgoalHiera
   // octile distance on to the other end, its bound, is larger). A node's side record
   // holds its slot.
   for (int side = 0; side < 2; ++side) {
-    auto& frontier = ws.frontier_[side];
+    auto& frontier = ws.frontier[side];
     const Cell other = ends[1 - side];
     const auto offer = [&](std::uint32_t node, double cost, std::uint32_t via, std::uint32_t viaEdge, Cell cell) {
       const double bound = cost + octileDistance(cell, other);
-      if (bound > best + kBoundSlack) return;
-      auto& mark = ws.nodes_[node].side[side];
+      if (bound > best + h.kBoundSlack) return;
+      auto& mark = ws.nodes[node].side[side];
       if (mark.stamp == stamp) {
         auto& entry = frontier[mark.parentEdge];
         if (cost < entry.cost) entry = {node, via, viaEdge, cell, cost, bound};
@@ -181,17 +185,17 @@ PathStatus SubgoalHierarchy::findPathInTable(Cell start, Cell goal, SubgoalHiera
       mark = {0.0, static_cast<std::uint32_t>(frontier.size()), stamp};
       frontier.push_back({node, via, viaEdge, cell, cost, bound});
     };
-    for (const auto& contact : ws.contacts_[side]) {
+    for (const auto& contact : ws.contacts[side]) {
       const Cell at = tl.cells_[contact.subgoal];
-      if (contact.cost + octileDistance(at, other) > best + kBoundSlack) continue;
+      if (contact.cost + octileDistance(at, other) > best + h.kBoundSlack) continue;
       if (tl.global_[contact.subgoal]) {
-        offer(nodeOfSubgoal_[contact.subgoal], contact.cost, kNone, kNone, at);
+        offer(h.nodeOfSubgoal_[contact.subgoal], contact.cost, h.kNone, h.kNone, at);
         continue;
       }
       for (std::uint32_t e = tl.offsets_[contact.subgoal]; e < tl.globalEnds_[contact.subgoal]; ++e) {
         const auto& edge = tl.edges_[e];
         const Cell there{edge.x, edge.y};
-        offer(nodeOfSubgoal_[edge.target], contact.cost + octileDistance(at, there), contact.subgoal, e, there);
+        offer(h.nodeOfSubgoal_[edge.target], contact.cost + octileDistance(at, there), contact.subgoal, e, there);
       }
     }
     // In bound order, both loops below can stop at the first hopeless entry.
@@ -204,14 +208,14 @@ PathStatus SubgoalHierarchy::findPathInTable(Cell start, Cell goal, SubgoalHiera
   // octile(u, v) + goal cost) never exceeds it; and for goal entries in bound order the
   // pair bound is at least the goal entry's bound plus the start entry's excess over its
   // own octile distance from the start (triangle inequality), which ends the inner loop.
-  for (const auto& u : ws.frontier_[0]) {
-    if (u.bound > best + kBoundSlack) break;
+  for (const auto& u : ws.frontier[0]) {
+    if (u.bound > best + h.kBoundSlack) break;
     const double excess = u.cost - octileDistance(start, u.cell);
-    const double* row = tableDistance_.data() + static_cast<std::size_t>(u.node) * count;
-    for (const auto& v : ws.frontier_[1]) {
-      if (v.bound + excess > best + kBoundSlack) break;
-      if (u.cost + octileDistance(u.cell, v.cell) + v.cost > best + kBoundSlack) continue;
-      ++ws.expanded_;  // table reads
+    const double* row = h.tableDistance_.data() + static_cast<std::size_t>(u.node) * count;
+    for (const auto& v : ws.frontier[1]) {
+      if (v.bound + excess > best + h.kBoundSlack) break;
+      if (u.cost + octileDistance(u.cell, v.cell) + v.cost > best + h.kBoundSlack) continue;
+      ++ws.expanded;  // table reads
       const double d = u.cost + row[v.node] + v.cost;
       if (d < best) {
         best = d;
@@ -226,21 +230,22 @@ PathStatus SubgoalHierarchy::findPathInTable(Cell start, Cell goal, SubgoalHiera
   auto& wp = out.waypoints;
   wp.push_back(start);
   if (!viaTable) {
-    appendLocalRoute(localRoute, start, ws, wp);
+    appendLocalRoute(h, localRoute, start, ws, wp);
   } else {
-    appendSeedToStart(start, bestFrom.node, bestFrom.via, bestFrom.viaEdge, ws, wp);
+    appendSeedToStart(h, start, bestFrom.node, bestFrom.via, bestFrom.viaEdge, ws, wp);
     for (std::uint32_t node = bestFrom.node; node != bestTo.node;) {
-      const std::uint32_t id = subgoalOfNode_[node];
-      const std::uint32_t edge = tl.offsets_[id] + tableFirstSlot_[static_cast<std::size_t>(node) * count + bestTo.node];
-      tl.appendMidpoints(edge, false, ws.twoLevel_.expandStack_, wp);
-      node = nodeOfSubgoal_[tl.edges_[edge].target];
-      wp.push_back(tl.cells_[subgoalOfNode_[node]]);
+      const std::uint32_t id = h.subgoalOfNode_[node];
+      const std::uint32_t edge = tl.offsets_[id] + h.tableFirstSlot_[static_cast<std::size_t>(node) * count + bestTo.node];
+      TwoLevelQuery::appendMidpoints(tl, edge, false, ws.twoLevelStack, wp);
+      node = h.nodeOfSubgoal_[tl.edges_[edge].target];
+      wp.push_back(tl.cells_[h.subgoalOfNode_[node]]);
     }
-    appendSeedToGoal(bestTo.via, bestTo.viaEdge, ws, wp);
+    appendSeedToGoal(h, bestTo.via, bestTo.viaEdge, ws, wp);
   }
   if (!(wp.back() == goal)) wp.push_back(goal);
   out.length = waypointLength(wp);
   return out.status = PathStatus::Found;
 }
 
+}  // namespace detail
 }  // namespace sgrl

@@ -5,8 +5,11 @@
 #include <limits>
 
 #include "sgrl/octile.h"
+#include "search/path_query.h"
 #include "search/search_heap.h"
 #include "sgrl/two_level_subgoal_graph.h"
+#include "subgoal/two_level_query.h"
+#include "search/workspace_state.h"
 
 namespace sgrl {
 namespace {
@@ -20,36 +23,43 @@ constexpr std::uint32_t goalSlotOf(std::uint32_t info) { return (info >> 1) - 1;
 
 }  // namespace
 
-void TwoLevelSubgoalGraph::prepare(TwoLevelQueryWorkspace& ws) const {
-  auto& states = ws.states_;
-  if (ws.layoutSerial_ != serial_ || states.size() != cells_.size() + 2) {
+TwoLevelQueryWorkspace::TwoLevelQueryWorkspace() noexcept = default;
+TwoLevelQueryWorkspace::~TwoLevelQueryWorkspace() = default;
+TwoLevelQueryWorkspace::TwoLevelQueryWorkspace(TwoLevelQueryWorkspace&&) noexcept = default;
+TwoLevelQueryWorkspace& TwoLevelQueryWorkspace::operator=(TwoLevelQueryWorkspace&&) noexcept = default;
+std::size_t TwoLevelQueryWorkspace::expandedCount() const { return state_ ? state_->expanded : 0; }
+
+namespace detail {
+
+void TwoLevelQuery::prepare(const TwoLevelSubgoalGraph& graph, TwoLevelQueryState& ws) {
+  auto& states = ws.states;
+  if (ws.layoutSerial != graph.serial_ || states.size() != graph.cells_.size() + 2) {
     // Node ids: subgoals 0..n-1, then the start (if no subgoal) and the goal, no edges.
-    const std::size_t n = cells_.size();
-    states.assign(n + 2, TwoLevelQueryWorkspace::NodeState{kUnreached, 0, 0, 0, 0, 0, 0, 0});
-    ws.parents_.assign(n + 2, TwoLevelQueryWorkspace::NodeParent{kNoNode, kNoNode});
+    const std::size_t n = graph.cells_.size();
+    states.assign(n + 2, TwoLevelQueryState::NodeState{kUnreached, 0, 0, 0, 0, 0, 0, 0});
+    ws.parents.assign(n + 2, TwoLevelQueryState::NodeParent{kNoNode, kNoNode});
     for (std::size_t id = 0; id < n; ++id) {
       auto& state = states[id];
-      state.firstEdge = offsets_[id];
-      state.globalEnd = globalEnds_[id];
-      state.localEnd = global_[id] ? globalEnds_[id] : offsets_[id + 1];
-      state.x = static_cast<std::uint16_t>(cells_[id].x);
-      state.y = static_cast<std::uint16_t>(cells_[id].y);
+      state.firstEdge = graph.offsets_[id];
+      state.globalEnd = graph.globalEnds_[id];
+      state.localEnd = graph.global_[id] ? graph.globalEnds_[id] : graph.offsets_[id + 1];
+      state.x = static_cast<std::uint16_t>(graph.cells_[id].x);
+      state.y = static_cast<std::uint16_t>(graph.cells_[id].y);
     }
-    ws.stamp_ = 0;
-    ws.layoutSerial_ = serial_;
-    ws.cachedGraphSerial_ = 0;
+    ws.stamp = 0;
+    ws.layoutSerial = graph.serial_;
+    ws.cachedGraphSerial = 0;
   }
-  if (++ws.stamp_ == 0) {  // wrapped: clear old stamps once so they cannot alias
+  if (++ws.stamp == 0) {  // wrapped: clear old stamps once so they cannot alias
     for (auto& state : states) state.stamp = 0;
-    ws.stamp_ = 1;
+    ws.stamp = 1;
   }
-  ws.expanded_ = 0;
+  ws.expanded = 0;
 }
 
-void TwoLevelSubgoalGraph::appendMidpoints(std::uint32_t edge, bool reversed,
-                                           std::vector<TwoLevelQueryWorkspace::ExpandFrame>& stack,
-                                           std::vector<Cell>& out) const {
-  if (splits_[edge].first == kNone) return;
+void TwoLevelQuery::appendMidpoints(const TwoLevelSubgoalGraph& graph, std::uint32_t edge, bool reversed,
+                                    std::vector<TwoLevelExpandFrame>& stack, std::vector<Cell>& out) {
+  if (graph.splits_[edge].first == graph.kNone) return;
   stack.clear();
   stack.push_back({edge, static_cast<std::uint8_t>(reversed ? 1 : 0)});
   while (!stack.empty()) {
@@ -59,10 +69,10 @@ void TwoLevelSubgoalGraph::appendMidpoints(std::uint32_t edge, bool reversed,
       out.push_back(Cell{static_cast<int>(frame.value & 0xFFFFu), static_cast<int>(frame.value >> 16)});
       continue;
     }
-    const Split split = splits_[frame.value];
-    if (split.first == kNone) continue;
+    const TwoLevelSubgoalGraph::Split split = graph.splits_[frame.value];
+    if (split.first == graph.kNone) continue;
     // The first half's edge ends at the midpoint and holds its cell (no look-up in cells_).
-    const Edge& toMidpoint = edges_[split.first];
+    const TwoLevelSubgoalGraph::Edge& toMidpoint = graph.edges_[split.first];
     const std::uint32_t midpoint = static_cast<std::uint32_t>(toMidpoint.x) | static_cast<std::uint32_t>(toMidpoint.y) << 16;
     // In-order: first half, midpoint, second half (mirrored when reversed); pushed backwards.
     if (frame.kind == 0) {
@@ -77,25 +87,29 @@ void TwoLevelSubgoalGraph::appendMidpoints(std::uint32_t edge, bool reversed,
   }
 }
 
+}  // namespace detail
+
 std::vector<std::uint32_t> TwoLevelSubgoalGraph::edgeMidpoints(std::uint32_t a, std::uint32_t b) const {
   std::vector<std::uint32_t> ids;
   const std::uint32_t edge = findEdge(a, b);
   if (edge == kNone) return ids;
-  std::vector<TwoLevelQueryWorkspace::ExpandFrame> stack;
+  std::vector<detail::TwoLevelExpandFrame> stack;
   std::vector<Cell> cells;
-  appendMidpoints(edge, false, stack, cells);
+  detail::TwoLevelQuery::appendMidpoints(*this, edge, false, stack, cells);
   for (const Cell& c : cells) ids.push_back(clearance_.code(c.x, c.y));
   return ids;
 }
 
+namespace detail {
+
 // Marks every node with a link to the goal: the goal's direct-h-reachable subgoals (or
 // the goal subgoal itself), and for each local one also its neighbours through it.
 // Runs right after prepare(), so a node stamped in this query is one with a link.
-void TwoLevelSubgoalGraph::linkGoal(Cell goal, std::uint32_t goalCode, TwoLevelQueryWorkspace& ws) const {
-  auto& states = ws.states_;
-  const std::uint32_t stamp = ws.stamp_;
-  auto& links = ws.goalLinks_;
-  if (ws.cachedGraphSerial_ == serial_ && ws.cachedGoal_ == goal) {
+void TwoLevelQuery::linkGoal(const TwoLevelSubgoalGraph& graph, Cell goal, std::uint32_t goalCode, TwoLevelQueryState& ws) {
+  auto& states = ws.states;
+  const std::uint32_t stamp = ws.stamp;
+  auto& links = ws.goalLinks;
+  if (ws.cachedGraphSerial == graph.serial_ && ws.cachedGoal == goal) {
     for (std::size_t slot = 0; slot < links.size(); ++slot) {
       auto& state = states[links[slot].node];
       state.g = kUnreached;
@@ -110,7 +124,7 @@ void TwoLevelSubgoalGraph::linkGoal(Cell goal, std::uint32_t goalCode, TwoLevelQ
     auto& state = states[id];
     if (state.stamp == stamp) {
       auto& link = links[goalSlotOf(state.info)];
-      if (link.via != kNone && cost < link.cost) link = {id, via, viaEdge, cost};
+      if (link.via != graph.kNone && cost < link.cost) link = {id, via, viaEdge, cost};
       return;
     }
     state.g = kUnreached;
@@ -122,34 +136,39 @@ void TwoLevelSubgoalGraph::linkGoal(Cell goal, std::uint32_t goalCode, TwoLevelQ
   // subgoal is never shorter), then, for each local one, its global neighbours through
   // it. Its local neighbours are linked from the start side (only the start's local
   // subgoals can use them).
-  if (goalCode < cells_.size()) {
-    offer(goalCode, 0.0, kNone, kNone);
+  if (goalCode < graph.cells_.size()) {
+    offer(goalCode, 0.0, graph.kNone, graph.kNone);
   } else {
-    clearance_.forEachDirectHReachable(goal, [&](std::uint32_t id, Cell cell) SGRL_LAMBDA_FORCE_INLINE {
-      offer(id, octileDistance(cell, goal), kNone, kNone);
+    graph.clearance_.forEachDirectHReachable(goal, [&](std::uint32_t id, Cell cell) SGRL_LAMBDA_FORCE_INLINE {
+      offer(id, octileDistance(cell, goal), graph.kNone, graph.kNone);
     });
   }
   const std::size_t directCount = links.size();
   for (std::size_t i = 0; i < directCount; ++i) {
     const std::uint32_t b = links[i].node;
-    if (global_[b]) continue;
+    if (graph.global_[b]) continue;
     const double toGoal = links[i].cost;
-    const Cell bc = cells_[b];
-    for (std::uint32_t e = offsets_[b], end = globalEnds_[b]; e < end; ++e) {
-      const Edge& edge = edges_[e];
+    const Cell bc = graph.cells_[b];
+    for (std::uint32_t e = graph.offsets_[b], end = graph.globalEnds_[b]; e < end; ++e) {
+      const TwoLevelSubgoalGraph::Edge& edge = graph.edges_[e];
       offer(edge.target, octileDistance(bc, Cell{edge.x, edge.y}) + toGoal, b, e);
     }
   }
-  ws.cachedGraphSerial_ = serial_;
-  ws.cachedGoal_ = goal;
+  ws.cachedGraphSerial = graph.serial_;
+  ws.cachedGoal = goal;
 }
 
-PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWorkspace& ws, GridPath& out,
+}  // namespace detail
+
+PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWorkspace& workspace, GridPath& out,
                                           int snapRadius) const {
+  using detail::TwoLevelQuery;
+  using detail::TwoLevelQueryState;
+  TwoLevelQueryState& ws = detail::stateOf(workspace.state_);
   if (!beginPathQuery(grid_, start, goal, snapRadius, out)) return out.status;
   start = out.start;
   goal = out.goal;
-  ws.expanded_ = 0;
+  ws.expanded = 0;
 
   if (clearance_.directHReachable(start, goal)) return setDirectPath(out);
 
@@ -161,14 +180,14 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
   const std::uint32_t startId = startCode < n ? startCode : n;
   const std::uint32_t goalId = n + 1;
 
-  prepare(ws);
-  linkGoal(goal, goalCode, ws);
-  if (ws.goalLinks_.empty()) return out.status = PathStatus::Unreachable;
-  TwoLevelQueryWorkspace::NodeState* const states = ws.states_.data();
-  TwoLevelQueryWorkspace::NodeParent* const parents = ws.parents_.data();
-  const TwoLevelQueryWorkspace::GoalLink* const links = ws.goalLinks_.data();
-  detail::QuadKeyHeap heap(ws.heap_);
-  const std::uint32_t stamp = ws.stamp_;
+  TwoLevelQuery::prepare(*this, ws);
+  TwoLevelQuery::linkGoal(*this, goal, goalCode, ws);
+  if (ws.goalLinks.empty()) return out.status = PathStatus::Unreachable;
+  TwoLevelQueryState::NodeState* const states = ws.states.data();
+  TwoLevelQueryState::NodeParent* const parents = ws.parents.data();
+  const TwoLevelQueryState::GoalLink* const links = ws.goalLinks.data();
+  detail::QuadKeyHeap heap(ws.heap);
+  const std::uint32_t stamp = ws.stamp;
   {
     auto& goalState = states[goalId];
     goalState.g = kUnreached;
@@ -192,7 +211,7 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
   };
 
   // Records g as the node's new best and queues it (the caller checked it improves).
-  const auto improve = [&](TwoLevelQueryWorkspace::NodeState& state, std::uint32_t id, Cell cell, double g,
+  const auto improve = [&](TwoLevelQueryState::NodeState& state, std::uint32_t id, Cell cell, double g,
                            std::uint32_t parent, std::uint32_t edge) SGRL_LAMBDA_FORCE_INLINE {
     state.g = g;
     parents[id] = {parent, edge};
@@ -242,7 +261,7 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
   }
 
   bool reached = false;
-  std::size_t expanded = 0;  // (a local: ws.expanded_ could alias the records written)
+  std::size_t expanded = 0;  // (a local: ws.expanded could alias the records written)
   while (true) {
     Key key;
     if (heldBack != kNoKey) {
@@ -305,23 +324,23 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
       improve(target, edge.target, there, g, id, e);
     }
   }
-  ws.expanded_ = expanded;
+  ws.expanded = expanded;
   if (!reached) return out.status = PathStatus::Unreachable;
 
   // Abstract path back to the start, then forward with every added edge expanded.
-  auto& reversed = ws.reversedPath_;
+  auto& reversed = ws.reversedPath;
   reversed.clear();
   for (std::uint32_t id = parents[goalId].parent; id != kNoNode; id = parents[id].parent) reversed.push_back(id);
   const auto cellOf = [&](std::uint32_t id) { return id < n ? cells_[id] : start; };
   out.waypoints.push_back(cellOf(reversed.back()));
   for (std::size_t i = reversed.size() - 1; i-- > 0;) {
     const std::uint32_t id = reversed[i];
-    if (parents[id].parentEdge != kNone) appendMidpoints(parents[id].parentEdge, false, ws.expandStack_, out.waypoints);
+    if (parents[id].parentEdge != kNone) TwoLevelQuery::appendMidpoints(*this, parents[id].parentEdge, false, ws.expandStack, out.waypoints);
     out.waypoints.push_back(cellOf(id));
   }
   const auto& link = links[goalSlotOf(states[reversed.front()].info)];
   if (link.via != kNone) {
-    appendMidpoints(link.viaEdge, true, ws.expandStack_, out.waypoints);  // viaEdge runs via -> node
+    TwoLevelQuery::appendMidpoints(*this, link.viaEdge, true, ws.expandStack, out.waypoints);  // viaEdge runs via -> node
     out.waypoints.push_back(cells_[link.via]);
   }
   if (!(out.waypoints.back() == goal)) out.waypoints.push_back(goal);
