@@ -6,9 +6,9 @@
 #include "sgrl/octile.h"
 #include "sgrl/subgoal_hierarchy.h"
 #include "search/path_query.h"
+#include "search/workspace_state.h"
 #include "subgoal/subgoal_hierarchy_query.h"
 #include "subgoal/two_level_query.h"
-#include "search/workspace_state.h"
 
 namespace sgrl::detail {
 namespace {
@@ -23,8 +23,6 @@ struct MinHeapOrder {
 };
 
 }  // namespace
-
-
 
 // The subgoals directly h-reachable from cell, or the cell's own subgoal.
 void SubgoalHierarchyQuery::connect(const SubgoalHierarchy& h, Cell cell, std::uint32_t code, int side,
@@ -78,37 +76,10 @@ void SubgoalHierarchyQuery::appendEdge(const SubgoalHierarchy& h, std::uint32_t 
   }
 }
 
-}  // namespace sgrl::detail
 
-namespace sgrl {
-
-using detail::SubgoalHierarchyQuery;
-using detail::SubgoalHierarchyState;
-
-SubgoalHierarchyWorkspace::SubgoalHierarchyWorkspace() noexcept = default;
-SubgoalHierarchyWorkspace::~SubgoalHierarchyWorkspace() = default;
-SubgoalHierarchyWorkspace::SubgoalHierarchyWorkspace(SubgoalHierarchyWorkspace&&) noexcept = default;
-SubgoalHierarchyWorkspace& SubgoalHierarchyWorkspace::operator=(SubgoalHierarchyWorkspace&&) noexcept = default;
-std::size_t SubgoalHierarchyWorkspace::expandedCount() const { return state_ ? state_->expanded : 0; }
-
-PathStatus SubgoalHierarchy::findPath(Cell start, Cell goal, SubgoalHierarchyWorkspace& workspace, GridPath& out,
-                                      int snapRadius) const {
-  SubgoalHierarchyState& ws = detail::stateOf(workspace.state_);
-  if (search_ == HierarchySearch::TwoLevel) {
-    const PathStatus status = twoLevel_.findPath(start, goal, ws.twoLevel, out, snapRadius);
-    ws.expanded = ws.twoLevel.expandedCount();
-    return status;
-  }
-  if (!beginPathQuery(twoLevel_.grid_, start, goal, snapRadius, out)) return out.status;
-  ws.expanded = 0;
-  if (twoLevel_.clearance_.directHReachable(out.start, out.goal)) return setDirectPath(out);
-  if (search_ == HierarchySearch::DistanceTable)
-    return SubgoalHierarchyQuery::findPathInTable(*this, out.start, out.goal, ws, out);
-  return SubgoalHierarchyQuery::findPathInHierarchy(*this, out.start, out.goal, ws, out);
-}
-
-SubgoalHierarchyState::LocalRoute SubgoalHierarchyQuery::bestLocalRoute(const SubgoalHierarchy& h, SubgoalHierarchyState& ws,
-                                                                        Cell start, Cell goal, double bound) {
+SubgoalHierarchyState::LocalRoute SubgoalHierarchyQuery::bestLocalRoute(const SubgoalHierarchy& h,
+                                                                        SubgoalHierarchyState& ws, Cell start,
+                                                                        Cell goal, double bound) {
   const auto& tl = h.twoLevel_;
   const std::uint32_t stamp = ws.stamp;
   auto& marks = ws.goalContacts;
@@ -163,8 +134,6 @@ void SubgoalHierarchyQuery::appendLocalRoute(const SubgoalHierarchy& h, const Su
     out.push_back(cells[route.b]);
   }
 }
-
-namespace detail {
 
 PathStatus SubgoalHierarchyQuery::findPathInHierarchy(const SubgoalHierarchy& h, Cell start, Cell goal,
                                                       SubgoalHierarchyState& ws, GridPath& out) {
@@ -296,5 +265,33 @@ PathStatus SubgoalHierarchyQuery::findPathInHierarchy(const SubgoalHierarchy& h,
   return out.status = PathStatus::Found;
 }
 
-}  // namespace detail
+}  // namespace sgrl::detail
+
+namespace sgrl {
+
+using detail::SubgoalHierarchyQuery;
+using detail::SubgoalHierarchyState;
+
+SubgoalHierarchyWorkspace::SubgoalHierarchyWorkspace() noexcept = default;
+SubgoalHierarchyWorkspace::~SubgoalHierarchyWorkspace() = default;
+SubgoalHierarchyWorkspace::SubgoalHierarchyWorkspace(SubgoalHierarchyWorkspace&&) noexcept = default;
+SubgoalHierarchyWorkspace& SubgoalHierarchyWorkspace::operator=(SubgoalHierarchyWorkspace&&) noexcept = default;
+std::size_t SubgoalHierarchyWorkspace::expandedCount() const { return state_ ? state_->expanded : 0; }
+
+PathStatus SubgoalHierarchy::findPath(Cell start, Cell goal, SubgoalHierarchyWorkspace& workspace, GridPath& out,
+                                      int snapRadius) const {
+  SubgoalHierarchyState& ws = detail::stateOf(workspace.state_);
+  if (search_ == HierarchySearch::TwoLevel) {
+    const PathStatus status = twoLevel_.findPath(start, goal, ws.twoLevel, out, snapRadius);
+    ws.expanded = ws.twoLevel.expandedCount();
+    return status;
+  }
+  if (!beginPathQuery(twoLevel_.grid_, start, goal, snapRadius, out)) return out.status;
+  ws.expanded = 0;
+  if (twoLevel_.clearance_.directHReachable(out.start, out.goal)) return setDirectPath(out);
+  if (search_ == HierarchySearch::DistanceTable)
+    return SubgoalHierarchyQuery::findPathInTable(*this, out.start, out.goal, ws, out);
+  return SubgoalHierarchyQuery::findPathInHierarchy(*this, out.start, out.goal, ws, out);
+}
+
 }  // namespace sgrl

@@ -5,11 +5,11 @@
 #include <limits>
 
 #include "sgrl/octile.h"
+#include "sgrl/two_level_subgoal_graph.h"
 #include "search/path_query.h"
 #include "search/search_heap.h"
-#include "sgrl/two_level_subgoal_graph.h"
-#include "subgoal/two_level_query.h"
 #include "search/workspace_state.h"
+#include "subgoal/two_level_query.h"
 
 namespace sgrl {
 namespace {
@@ -87,21 +87,6 @@ void TwoLevelQuery::appendMidpoints(const TwoLevelSubgoalGraph& graph, std::uint
   }
 }
 
-}  // namespace detail
-
-std::vector<std::uint32_t> TwoLevelSubgoalGraph::edgeMidpoints(std::uint32_t a, std::uint32_t b) const {
-  std::vector<std::uint32_t> ids;
-  const std::uint32_t edge = findEdge(a, b);
-  if (edge == kNone) return ids;
-  std::vector<detail::TwoLevelExpandFrame> stack;
-  std::vector<Cell> cells;
-  detail::TwoLevelQuery::appendMidpoints(*this, edge, false, stack, cells);
-  for (const Cell& c : cells) ids.push_back(clearance_.code(c.x, c.y));
-  return ids;
-}
-
-namespace detail {
-
 // Marks every node with a link to the goal: the goal's direct-h-reachable subgoals (or
 // the goal subgoal itself), and for each local one also its neighbours through it.
 // Runs right after prepare(), so a node stamped in this query is one with a link.
@@ -159,6 +144,17 @@ void TwoLevelQuery::linkGoal(const TwoLevelSubgoalGraph& graph, Cell goal, std::
 }
 
 }  // namespace detail
+
+std::vector<std::uint32_t> TwoLevelSubgoalGraph::edgeMidpoints(std::uint32_t a, std::uint32_t b) const {
+  std::vector<std::uint32_t> ids;
+  const std::uint32_t edge = findEdge(a, b);
+  if (edge == kNone) return ids;
+  std::vector<detail::TwoLevelExpandFrame> stack;
+  std::vector<Cell> cells;
+  detail::TwoLevelQuery::appendMidpoints(*this, edge, false, stack, cells);
+  for (const Cell& c : cells) ids.push_back(clearance_.code(c.x, c.y));
+  return ids;
+}
 
 PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWorkspace& workspace, GridPath& out,
                                           int snapRadius) const {
