@@ -39,8 +39,11 @@ std::size_t SubgoalGraph::memoryBytes() const {
 
 PathStatus SubgoalGraph::findPath(Cell start, Cell goal, SubgoalQueryWorkspace& workspace, GridPath& out,
                                   int snapRadius) const {
-  const auto forEachNeighbour = [this](std::uint32_t id, auto&& visit) SGRL_LAMBDA_FORCE_INLINE {
-    for (std::uint32_t i = offsets_[id], end = offsets_[id + 1]; i < end; ++i) visit(neighbours_[i]);
+  // The arrays' addresses by value: the search's stores cannot make them reload.
+  const std::uint32_t* const offsets = offsets_.data();
+  const std::uint32_t* const neighbours = neighbours_.data();
+  const auto forEachNeighbour = [offsets, neighbours](std::uint32_t id, auto&& visit) SGRL_LAMBDA_FORCE_INLINE {
+    for (std::uint32_t i = offsets[id], end = offsets[id + 1]; i < end; ++i) visit(neighbours[i]);
   };
   return detail::findSubgoalPath(grid_, clearance_, forEachNeighbour, start, goal, snapRadius,
                                  detail::stateOf(workspace.state_), out);

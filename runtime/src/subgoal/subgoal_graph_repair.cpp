@@ -249,8 +249,9 @@ std::vector<std::pair<Cell, Cell>> RepairableSubgoalGraph::edgeCellPairs() const
 
 PathStatus RepairableSubgoalGraph::findPath(Cell start, Cell goal, RepairQueryWorkspace& workspace, GridPath& out,
                                             int snapRadius) const {
-  const auto forEachNeighbour = [this](std::uint32_t id, auto&& visit) SGRL_LAMBDA_FORCE_INLINE {
-    for (std::uint32_t next : adjacency_[id]) visit(next);
+  const std::vector<std::uint32_t>* const adjacency = adjacency_.data();  // by value, as in SubgoalGraph
+  const auto forEachNeighbour = [adjacency](std::uint32_t id, auto&& visit) SGRL_LAMBDA_FORCE_INLINE {
+    for (std::uint32_t next : adjacency[id]) visit(next);
   };
   return detail::findSubgoalPath(grid_, clearance_, forEachNeighbour, start, goal, snapRadius,
                                  detail::stateOf(workspace.state_), out);
