@@ -7,7 +7,7 @@ JOBS         ?= $(shell nproc)
 WERROR       ?= ON
 CMAKE_FLAGS  ?=
 
-.PHONY: all deps configure build demo test test-sanitize test-clang bench clean
+.PHONY: all deps configure build demo test test-sanitize test-clang format format-check tidy bench clean
 
 all: build
 
@@ -36,9 +36,24 @@ test-sanitize: deps
 
 # The second compiler: the whole suite built with clang (warnings as errors), in $(CLANG_DIR).
 test-clang: deps
-	CC=clang CXX=clang++ cmake -S . -B $(CLANG_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSGRL_WERROR=$(WERROR) $(CMAKE_FLAGS)
+	CC=clang CXX=clang++ cmake -S . -B $(CLANG_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSGRL_WERROR=$(WERROR) \
+	  -DCMAKE_EXPORT_COMPILE_COMMANDS=ON $(CMAKE_FLAGS)
 	cmake --build $(CLANG_DIR) -j $(JOBS)
 	ctest --test-dir $(CLANG_DIR) --output-on-failure -j $(JOBS) -LE "bench|embed"
+
+# House style (.clang-format): `make format` rewrites the sources, `make format-check` fails on any difference.
+SOURCES = git ls-files '*.c' '*.cpp' '*.h'
+format: deps
+	$(SOURCES) | xargs clang-format -i
+format-check: deps
+	$(SOURCES) | xargs clang-format --dry-run --Werror
+
+# The checks of .clang-tidy over the shipped code (runtime, plugin) and the editor tools,
+# with the compile commands of the clang build (run after test-clang, which makes them).
+TIDY_SOURCES = git ls-files 'runtime/src/*.cpp' 'plugin/src/*.cpp' 'editor_tools/*.cpp'
+tidy: deps
+	@test -f $(CLANG_DIR)/compile_commands.json || { echo "tidy: run 'make test-clang' first (it writes $(CLANG_DIR)/compile_commands.json)"; exit 1; }
+	$(TIDY_SOURCES) | xargs -P $(JOBS) -n 4 clang-tidy -p $(CLANG_DIR) --quiet
 
 bench: build
 	@for b in $(BUILD_DIR)/bin/bench_*; do echo "== $$b"; $$b; done
