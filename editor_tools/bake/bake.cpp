@@ -81,7 +81,8 @@ Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& pro
   Clock::time_point stageStart;
   const auto beginStage = [&](const std::string& name) {
     const Clock::time_point now = Clock::now();
-    if (!stage.empty()) output.stages.push_back({stage, std::chrono::duration<double, std::milli>(now - stageStart).count()});
+    if (!stage.empty())
+      output.stages.push_back({stage, std::chrono::duration<double, std::milli>(now - stageStart).count()});
     stage = name;
     stageStart = now;
     if (progress && !name.empty()) progress(name);
@@ -90,15 +91,19 @@ Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& pro
   if (options.downsample < 1)
     return Error{"--downsample " + std::to_string(options.downsample) + " is not valid; expected an integer >= 1"};
   if (!std::isfinite(options.cellSize) || options.cellSize < 0.0)
-    return Error{"--cell-size " + formatNumber(options.cellSize) + " is not valid; expected a size > 0 in the map's world units"};
+    return Error{"--cell-size " + formatNumber(options.cellSize) +
+                 " is not valid; expected a size > 0 in the map's world units"};
   if (options.cellSize > 0.0 && options.downsample != 1)
     return Error{"--cell-size and --downsample both set the cell size; give only one"};
   if (!std::isfinite(options.robotRadius) || options.robotRadius <= 0.0)
-    return Error{"--robot-radius " + formatNumber(options.robotRadius) + " is not valid; expected a radius > 0 in world units"};
+    return Error{"--robot-radius " + formatNumber(options.robotRadius) +
+                 " is not valid; expected a radius > 0 in world units"};
   if (!std::isfinite(options.safetyDistance) || options.safetyDistance < 0.0)
-    return Error{"--safety " + formatNumber(options.safetyDistance) + " is not valid; expected a distance >= 0 in world units"};
+    return Error{"--safety " + formatNumber(options.safetyDistance) +
+                 " is not valid; expected a distance >= 0 in world units"};
   std::error_code ec;
-  if (!std::filesystem::exists(options.mapPath, ec)) return Error{"map file '" + options.mapPath + "' does not exist (check the path)"};
+  if (!std::filesystem::exists(options.mapPath, ec))
+    return Error{"map file '" + options.mapPath + "' does not exist (check the path)"};
   if (std::filesystem::is_directory(options.mapPath, ec))
     return Error{"map file '" + options.mapPath + "' is a folder; expected a map file"};
 
@@ -127,8 +132,8 @@ Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& pro
   if (!factor) return factor.error();
   if (*factor > 1) grid = downsample(grid, *factor, options.downsamplePolicy);
   if (grid.width() > DistanceMap::kMaxSide || grid.height() > DistanceMap::kMaxSide)
-    return Error{"map '" + options.mapPath + "' is " + std::to_string(grid.width()) + " x " + std::to_string(grid.height()) +
-                 " cells, over the " + std::to_string(DistanceMap::kMaxSide) +
+    return Error{"map '" + options.mapPath + "' is " + std::to_string(grid.width()) + " x " +
+                 std::to_string(grid.height()) + " cells, over the " + std::to_string(DistanceMap::kMaxSide) +
                  " cells a side a level may have; use --downsample or --cell-size"};
   if (grid.blockedCount() == grid.cellCount())
     return Error{"every cell of '" + options.mapPath + "' is blocked after import (" + imported->format +

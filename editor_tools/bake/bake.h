@@ -46,10 +46,10 @@ struct BakeStageTime {
 };
 
 struct BakeOutput {
-  NavAsset asset;                  ///< as loaded back from bytes (so it is what a game gets)
-  std::vector<std::uint8_t> bytes; ///< the .nav file
+  NavAsset asset;                   ///< as loaded back from bytes (so it is what a game gets)
+  std::vector<std::uint8_t> bytes;  ///< the .nav file
   std::vector<BakeStageTime> stages;
-  std::string sourceFormat;        ///< importer name
+  std::string sourceFormat;  ///< importer name
 };
 
 /// Called as each stage begins, with its name.

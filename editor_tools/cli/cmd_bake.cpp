@@ -10,8 +10,8 @@
 
 #include "bake/bake.h"
 #include "command.h"
-#include "report_text.h"
 #include "render/atomic_file.h"
+#include "report_text.h"
 #include "train/terminal_progress.h"
 
 namespace sgrl::cli {
@@ -45,7 +45,8 @@ Result<NavGraphKind> parseGraph(const std::string& name) {
 Status parsePolicies(const std::string& text, tools::BakeOptions& bake) {
   if (text.empty()) return Status::success();
   const auto comma = text.find(',');
-  if (comma == std::string::npos || comma == 0 || comma + 1 == text.size() || text.find(',', comma + 1) != std::string::npos)
+  if (comma == std::string::npos || comma == 0 || comma + 1 == text.size() ||
+      text.find(',', comma + 1) != std::string::npos)
     return Error{"--policies '" + text + "' is not valid; expected two policy files SA,OA such as sa.json,oa.json"};
   bake.saPolicyPath = text.substr(0, comma);
   bake.oaPolicyPath = text.substr(comma + 1);
@@ -148,7 +149,8 @@ const CommandRegistration registration{
                      "Cell size after down-sampling, in the map's world units; a whole multiple of the map's cell "
                      "size (0 keeps it)")
           ->capture_default_str();
-      sub.add_option("--downsample", bake.downsample, "Merge N x N cells into one (integer >= 1)")->capture_default_str();
+      sub.add_option("--downsample", bake.downsample, "Merge N x N cells into one (integer >= 1)")
+          ->capture_default_str();
       sub.add_option("--downsample-policy", options->downsamplePolicy,
                      "When a merged cell is blocked: any (conservative), majority or all")
           ->capture_default_str();

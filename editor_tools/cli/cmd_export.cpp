@@ -80,8 +80,7 @@ int run(const ExportOptions& options) {
 }
 
 const CommandRegistration registration{
-    "export", "Write a raw map layer (grid, alert, distance) as CSV, rows top-down",
-    [](CLI::App& sub) -> CommandRun {
+    "export", "Write a raw map layer (grid, alert, distance) as CSV, rows top-down", [](CLI::App& sub) -> CommandRun {
       auto options = std::make_shared<ExportOptions>();
       addMapSourceOptions(sub, options->map);
       sub.add_option("--layer", options->layer,

@@ -2,8 +2,8 @@
 // the runtime loader (so it rejects exactly what a game would reject).
 #include <nlohmann/json.hpp>
 
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -51,8 +51,8 @@ nlohmann::ordered_json policyJson(const NavPolicy& policy) {
 
 std::string policyLine(const NavPolicy& policy) {
   const BasisSpec& spec = policy.policy.basisSpec();
-  std::string line = std::string(mdpKindName(policy.policy.mdp())) + ": polynomial order " + std::to_string(spec.order) +
-                     " on " + std::to_string(spec.inputs.size()) + " inputs, " +
+  std::string line = std::string(mdpKindName(policy.policy.mdp())) + ": polynomial order " +
+                     std::to_string(spec.order) + " on " + std::to_string(spec.inputs.size()) + " inputs, " +
                      std::to_string(policy.policy.stateFeatureCount()) + " features x " +
                      std::to_string(policy.policy.actionCount()) + " actions";
   for (const NavTextField& field : policy.training)
@@ -163,7 +163,8 @@ int run(const InspectOptions& options) {
   std::printf("grid:      %d x %d cells, cell size %g, origin (%g, %g), %zu blocked\n", grid.width(), grid.height(),
               grid.cellSize(), grid.origin().x, grid.origin().y, grid.blockedCount());
   std::printf("alert:     robot radius %g + safety %g = %g; %zu alert cells, %zu plannable cells\n",
-              asset.alert().robotRadius, asset.alert().safetyDistance, asset.alert().threshold(), alertCells, plannable);
+              asset.alert().robotRadius, asset.alert().safetyDistance, asset.alert().threshold(), alertCells,
+              plannable);
   std::printf("graph:     %s, %zu subgoals, %zu edges", asset.graphDescription().c_str(), asset.subgoalCount(),
               asset.edgeCount());
   if (graph.contains("global_subgoals"))
@@ -172,7 +173,8 @@ int run(const InspectOptions& options) {
     std::printf(", %zu shortcuts", graph["shortcuts"].get<std::size_t>());
   if (graph.contains("distance_table_bytes") && graph["distance_table_bytes"].get<std::size_t>() > 0)
     std::printf(", table %zu bytes", graph["distance_table_bytes"].get<std::size_t>());
-  std::printf("\npolicies:  %s\n           %s\n", policyLine(asset.saPolicy()).c_str(), policyLine(asset.oaPolicy()).c_str());
+  std::printf("\npolicies:  %s\n           %s\n", policyLine(asset.saPolicy()).c_str(),
+              policyLine(asset.oaPolicy()).c_str());
   std::printf("bake:     ");
   for (const NavTextField& field : asset.bakeInfo()) std::printf(" %s=%s", field.key.c_str(), field.value.c_str());
   std::printf("\n");

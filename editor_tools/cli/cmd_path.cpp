@@ -190,8 +190,8 @@ int answer(const PathOptions& options, const MapSource& source, const Grid& plan
       std::printf("distance:   built in %.2f ms, max distance %g\n", report["distance_map"]["build_ms"].get<double>(),
                   report["distance_map"]["max_distance"].get<double>());
     std::printf("alert:      %zu cells, threshold %g = robot radius %g + safety %g\n",
-                report["alert"]["alert_cells"].get<std::size_t>(), source.alert.threshold(),
-                source.alert.robotRadius, source.alert.safetyDistance);
+                report["alert"]["alert_cells"].get<std::size_t>(), source.alert.threshold(), source.alert.robotRadius,
+                source.alert.safetyDistance);
   }
   std::printf("graph:      %s\n", graph.summary.c_str());
   std::printf("query:      cell %d,%d%s -> cell %d,%d%s: %s\n", path.start.x, path.start.y,
@@ -212,7 +212,8 @@ int run(const PathOptions& options) {
   if (options.graph != "simple" && options.graph != "two-level" && options.graph != "hierarchy")
     return badInput("--graph '" + options.graph + "' is not valid; expected simple, two-level or hierarchy");
   const auto from = parsePoint(options.from);
-  if (!from) return badInput("--from '" + options.from + "' is not valid; expected world coordinates X,Y such as 10.5,3");
+  if (!from)
+    return badInput("--from '" + options.from + "' is not valid; expected world coordinates X,Y such as 10.5,3");
   const auto to = parsePoint(options.to);
   if (!to) return badInput("--to '" + options.to + "' is not valid; expected world coordinates X,Y such as 40,12.5");
   if (options.snapRadius < 0 || options.snapRadius > 1000)
@@ -232,8 +233,8 @@ int run(const PathOptions& options) {
     // A baked level: its own planning grid and graph, nothing rebuilt.
     if (options.graphOption->count() > 0 || options.noAlert)
       return badInput(std::string(options.noAlert ? "--no-alert" : "--graph") + " does not apply to the baked level '" +
-                      options.map.path + "' (its graph was built by sgrl bake, as " + source->asset->graphDescription() +
-                      "); bake it again to change it");
+                      options.map.path + "' (its graph was built by sgrl bake, as " +
+                      source->asset->graphDescription() + "); bake it again to change it");
     const NavAsset& asset = *source->asset;
     report["distance_map"] = {{"build_ms", nullptr}, {"max_distance", asset.distanceMap().maxDistance()}};
     report["alert"] = {{"robot_radius", asset.alert().robotRadius},
@@ -263,9 +264,10 @@ int run(const PathOptions& options) {
     report["alert"] = nullptr;
   }
 
-  Result<QueryGraph> graph = options.graph == "two-level"   ? buildGraph<TwoLevelSubgoalGraph, TwoLevelQueryWorkspace>(options, planning)
-                             : options.graph == "hierarchy" ? buildGraph<SubgoalHierarchy, SubgoalHierarchyWorkspace>(options, planning)
-                                                            : buildGraph<SubgoalGraph, SubgoalQueryWorkspace>(options, planning);
+  Result<QueryGraph> graph =
+      options.graph == "two-level"   ? buildGraph<TwoLevelSubgoalGraph, TwoLevelQueryWorkspace>(options, planning)
+      : options.graph == "hierarchy" ? buildGraph<SubgoalHierarchy, SubgoalHierarchyWorkspace>(options, planning)
+                                     : buildGraph<SubgoalGraph, SubgoalQueryWorkspace>(options, planning);
   if (!graph) return badInput(graph.message());
   return answer(options, *source, planning, *from, *to, *graph, report);
 }
@@ -280,10 +282,11 @@ const CommandRegistration registration{
       sub.add_flag("--json", options->json, "Print the result as JSON");
       sub.add_flag("--no-alert", options->noAlert,
                    "Plan on the raw map (no alert areas), as the MovingAI benchmarks do");
-      options->graphOption = sub.add_option("--graph", options->graph,
-                     "Graph: simple (the paper's SSG), two-level, or hierarchy (contraction hierarchy over the "
-                     "two-level graph where it pays)")
-          ->capture_default_str();
+      options->graphOption =
+          sub.add_option("--graph", options->graph,
+                         "Graph: simple (the paper's SSG), two-level, or hierarchy (contraction hierarchy over the "
+                         "two-level graph where it pays)")
+              ->capture_default_str();
       sub.add_option("--snap-radius", options->snapRadius,
                      "A start/goal in a blocked or alert cell moves to the nearest free cell within this many cells")
           ->capture_default_str();

@@ -39,9 +39,7 @@ class RenderData {
     distanceMap_ = std::move(built).value();
     return Status::success();
   }
-  const DistanceMap& distanceMap() const {
-    return source_.asset ? source_.asset->distanceMap() : *distanceMap_;
-  }
+  const DistanceMap& distanceMap() const { return source_.asset ? source_.asset->distanceMap() : *distanceMap_; }
   const std::vector<double>& distances() {
     if (distances_.empty()) {
       const DistanceMap& map = distanceMap();
@@ -65,7 +63,8 @@ class RenderData {
       if (const SubgoalGraph* simple = asset->simpleGraph()) {
         collectGraph(*simple);
       } else {
-        const TwoLevelSubgoalGraph& twoLevel = asset->twoLevelGraph() ? *asset->twoLevelGraph() : asset->hierarchy()->twoLevel();
+        const TwoLevelSubgoalGraph& twoLevel =
+            asset->twoLevelGraph() ? *asset->twoLevelGraph() : asset->hierarchy()->twoLevel();
         subgoals_ = twoLevel.clearance().subgoals();
         for (std::uint32_t a = 0; a < twoLevel.subgoalCount(); ++a)
           for (const std::uint32_t b : twoLevel.neighbours(a))
@@ -98,8 +97,9 @@ class RenderData {
       SubgoalQueryWorkspace workspace;
       graph_->findPath(start, goal, workspace, path);
     }
-    if (!path.found()) return Error{"--path '" + spec + "': " + std::string(toString(path.status)) +
-                                    " on the planning grid (obstacles + alert cells); pick other points"};
+    if (!path.found())
+      return Error{"--path '" + spec + "': " + std::string(toString(path.status)) +
+                   " on the planning grid (obstacles + alert cells); pick other points"};
     for (const Cell c : refineToCells(path.waypoints)) path_.push_back(grid().cellCenter(c.x, c.y));
     return Status::success();
   }
@@ -126,7 +126,7 @@ class RenderData {
 
 struct Layer {
   const char* name;
-  const char* caption;  // under the panel, after "(a) "
+  const char* caption;    // under the panel, after "(a) "
   bool needsDistanceMap;  // draws from the distance map (or what is built on it: alert cells, graph)
   void (*draw)(tools::Canvas& canvas, RenderData& data);
 };
@@ -138,8 +138,7 @@ const Layer kLayers[] = {
      [](tools::Canvas& c, RenderData& d) { tools::drawDistanceLayer(c, d.grid(), d.distances()); }},
     {"alert", "alert areas", true,
      [](tools::Canvas& c, RenderData& d) { tools::drawAlertLayer(c, d.grid(), d.planning()); }},
-    {"cells", "cell borders", false,
-     [](tools::Canvas& c, RenderData& d) { tools::drawCellLinesLayer(c, d.grid()); }},
+    {"cells", "cell borders", false, [](tools::Canvas& c, RenderData& d) { tools::drawCellLinesLayer(c, d.grid()); }},
     {"subgoals", "subgoals", true,
      [](tools::Canvas& c, RenderData& d) { tools::drawSubgoalLayer(c, d.grid(), d.subgoals()); }},
     {"edges", "subgoal graph edges", true,
@@ -178,7 +177,8 @@ Result<std::vector<std::vector<const Layer*>>> parseLayers(const std::string& sp
     if (names.empty()) names.emplace_back();  // ",," : an empty panel is an empty name
     for (const std::string& name : names) {
       if (name.empty())
-        return Error{"--layers '" + spec + "' has an empty layer name; write names separated by ',' (panels) or '+' (stacked)"};
+        return Error{"--layers '" + spec +
+                     "' has an empty layer name; write names separated by ',' (panels) or '+' (stacked)"};
       const Layer* layer = findLayer(name);
       if (layer == nullptr) return Error{"unknown layer '" + name + "' (expected one of: " + layerNames() + ")"};
       panel.push_back(layer);
@@ -217,8 +217,7 @@ void printStats(const MapSource& source, RenderData& data, const std::string& ou
   std::printf("blocked:      %zu cells (%.1f %%)\n", blocked, 100.0 * blocked / cells);
   const std::size_t alert = alertCellCount(data.distanceMap(), data.alert());
   std::printf("alert:        %zu cells (%.1f %%), threshold %g = robot radius %g + safety %g\n", alert,
-              100.0 * alert / cells, data.alert().threshold(), data.alert().robotRadius,
-              data.alert().safetyDistance);
+              100.0 * alert / cells, data.alert().threshold(), data.alert().robotRadius, data.alert().safetyDistance);
   std::printf("plannable:    %zu cells (%.1f %%)\n", grid.cellCount() - blocked - alert,
               100.0 * (grid.cellCount() - blocked - alert) / cells);
   std::printf("max distance: %g world units\n", data.distanceMap().maxDistance());
@@ -237,10 +236,10 @@ int run(const RenderOptions& options) {
   const Grid& grid = source->map.grid;
 
   const auto arrangement = tools::chooseArrangement(grid.width(), grid.height(), static_cast<int>(panels->size()));
-  const double pixelsPerCell = options.scale > 0.0
-                                   ? options.scale
-                                   : tools::autoPixelsPerCell(grid.width(), grid.height(),
-                                                              static_cast<int>(panels->size()), arrangement);
+  const double pixelsPerCell =
+      options.scale > 0.0
+          ? options.scale
+          : tools::autoPixelsPerCell(grid.width(), grid.height(), static_cast<int>(panels->size()), arrangement);
   const double panelWidth = grid.width() * pixelsPerCell;
   const double panelHeight = grid.height() * pixelsPerCell;
   const double panelsAlong = static_cast<double>(panels->size());
@@ -292,7 +291,8 @@ const CommandRegistration registration{
       sub.add_option("-o,--output", options->output, "PNG file to write (replaced atomically)")->required();
       sub.add_option("--layers", options->layers,
                      "Layers to draw: ',' separates panels (side by side), '+' stacks layers in one panel. "
-                     "One of: " + layerNames())
+                     "One of: " +
+                         layerNames())
           ->capture_default_str();
       sub.add_option("--scale", options->scale,
                      "Pixels per cell (> 0, may be fractional); 0 = automatic, the figure about 1400 px wide")
@@ -305,7 +305,8 @@ const CommandRegistration registration{
       sub.footer(
           "Layers: grid = blocked black, free white (Fig. 3a); distance = brighter with distance to the "
           "nearest obstacle, normalised by the largest distance, obstacles black (Fig. 3b); alert = alert "
-          "cells light yellow, obstacles black (Fig. 3c); cells = faint cell borders; subgoals = light blue, edges = red "
+          "cells light yellow, obstacles black (Fig. 3c); cells = faint cell borders; subgoals = light blue, edges = "
+          "red "
           "subgoal graph edges (Fig. 3d, on the planning grid); path = the refined SSG path of --path, blue.\n"
           "Example: sgrl render samples/office/office.tmj -o office.png --layers grid,distance,alert+cells");
       return [options] { return run(*options); };

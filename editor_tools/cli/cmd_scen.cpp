@@ -1,6 +1,6 @@
-// `sgrl scen <file.map> <file.map.scen> [--json] [--astar] [--every N] [--passes N] [--graph simple|two-level|hierarchy]`:
-// runs a MovingAI scenario on the raw map (no alert areas, as the benchmarks define
-// it), checks every length against the file's optimal length and reports H-times.
+// `sgrl scen <file.map> <file.map.scen> [--json] [--astar] [--every N] [--passes N] [--graph
+// simple|two-level|hierarchy]`: runs a MovingAI scenario on the raw map (no alert areas, as the benchmarks define it),
+// checks every length against the file's optimal length and reports H-times.
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -8,8 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <string>
 #include <type_traits>
@@ -50,7 +50,9 @@ TimeSummary summarize(std::vector<double> micros) {
   return s;
 }
 
-nlohmann::json toJson(const TimeSummary& s) { return {{"median_us", s.median}, {"mean_us", s.mean}, {"p99_us", s.p99}}; }
+nlohmann::json toJson(const TimeSummary& s) {
+  return {{"median_us", s.median}, {"mean_us", s.mean}, {"p99_us", s.p99}};
+}
 
 double microsBetween(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
@@ -75,8 +77,10 @@ int run(const ScenOptions& options) {
   const Grid& grid = map->grid;
   if (Status match = tools::checkScenMatchesMap(*scen, options.mapPath, grid.width(), grid.height()); !match)
     return badInput(match.message());
-  if (options.graph == "two-level") return runScenario<TwoLevelSubgoalGraph, TwoLevelQueryWorkspace>(options, grid, &*scen);
-  if (options.graph == "hierarchy") return runScenario<SubgoalHierarchy, SubgoalHierarchyWorkspace>(options, grid, &*scen);
+  if (options.graph == "two-level")
+    return runScenario<TwoLevelSubgoalGraph, TwoLevelQueryWorkspace>(options, grid, &*scen);
+  if (options.graph == "hierarchy")
+    return runScenario<SubgoalHierarchy, SubgoalHierarchyWorkspace>(options, grid, &*scen);
   return runScenario<SubgoalGraph, SubgoalQueryWorkspace>(options, grid, &*scen);
 }
 
@@ -181,8 +185,8 @@ int runScenario(const ScenOptions& options, const Grid& grid, const tools::ScenF
       ++mismatches;
       if (mismatchLines.size() < 10)
         mismatchLines.push_back(scen->path + ":" + std::to_string(q.line) + ": expected " +
-                                std::to_string(q.optimalLength) + ", got " + std::string(toString(path.status)) +
-                                " " + std::to_string(path.length));
+                                std::to_string(q.optimalLength) + ", got " + std::string(toString(path.status)) + " " +
+                                std::to_string(path.length));
     }
   }
 
@@ -200,7 +204,8 @@ int runScenario(const ScenOptions& options, const Grid& grid, const tools::ScenF
   report["ssg"] = toJson(ssg);
   report["ssg_refined"] = toJson(ssgRefined);
   report["astar"] = options.astar ? toJson(astar) : nlohmann::json(nullptr);
-  report["speedup_median"] = options.astar && ssg.median > 0.0 ? nlohmann::json(astar.median / ssg.median) : nlohmann::json(nullptr);
+  report["speedup_median"] =
+      options.astar && ssg.median > 0.0 ? nlohmann::json(astar.median / ssg.median) : nlohmann::json(nullptr);
   report["expanded_median"] = summarize(expansions).median;
   report["build_ms"] = buildMs;
   report["subgoals"] = graph->subgoalCount();
@@ -249,7 +254,9 @@ const CommandRegistration registration{
       sub.add_option("--passes", options->passes,
                      "Time every query in N passes (1-100) and keep its fastest (less noise on a shared machine)")
           ->capture_default_str();
-      sub.add_option("--graph", options->graph, "Graph to query: simple, two-level or hierarchy (contraction hierarchy over the two-level graph)")->capture_default_str();
+      sub.add_option("--graph", options->graph,
+                     "Graph to query: simple, two-level or hierarchy (contraction hierarchy over the two-level graph)")
+          ->capture_default_str();
       sub.footer(
           "Exit status: 0 when every length matches the file (within its printing precision) and every "
           "unreachable row (length 0, start != goal) is unreachable; 1 on a mismatch (listed on stderr); "

@@ -54,9 +54,9 @@ std::optional<std::string> applyCourseOverrides(const StudyCommandOptions& o, to
 }
 
 nlohmann::json runJson(const tools::CourseRun& run) {
-  return {{"success", run.success},     {"collided", run.collided},
-          {"timed_out", run.timedOut},  {"seconds", run.seconds},
-          {"decisions", run.decisions}, {"switching_frequency", run.switchingFrequency()},
+  return {{"success", run.success},         {"collided", run.collided},
+          {"timed_out", run.timedOut},      {"seconds", run.seconds},
+          {"decisions", run.decisions},     {"switching_frequency", run.switchingFrequency()},
           {"oa_decisions", run.oaDecisions}};
 }
 
@@ -142,7 +142,8 @@ int run(const StudyCommandOptions& options) {
     const auto seed = static_cast<std::uint64_t>(options.pngSeed);
     Result<std::vector<Grid>> map = tools::makeTrainingMaps(settings.oaMap, seed);
     if (!map) return badInput(map.message());
-    Result<tools::TrainingOutcome> trained = tools::trainPolicy(*map, settings.oaMap.describe(), settings.oaTraining, seed);
+    Result<tools::TrainingOutcome> trained =
+        tools::trainPolicy(*map, settings.oaMap.describe(), settings.oaTraining, seed);
     if (!trained) return badInput(trained.message());
     Result<Policy> defaultSa = sa ? Result<Policy>(*sa) : tools::trainDefaultSaPolicy(settings.saSeed);
     if (!defaultSa) return badInput(defaultSa.message());
@@ -185,8 +186,11 @@ const CommandRegistration reg{
       sub.add_option("--png", options->png, "Draw the course run of one training (paper Figure 8)");
       sub.add_option("--png-seed", options->pngSeed, "Which training --png draws")->capture_default_str();
       sub.add_option("--course-start", options->courseStart, "Course start cell X,Y (default 29,47)")->delimiter(',');
-      sub.add_option("--course-goal", options->courseGoal, "Course goal cell X,Y beyond the finish line (default 45,3)")->delimiter(',');
-      sub.add_option("--finish-line", options->finishLine, "Finish line X1,Y1,X2,Y2 in world units (default 44,1,44,11)")->delimiter(',');
+      sub.add_option("--course-goal", options->courseGoal, "Course goal cell X,Y beyond the finish line (default 45,3)")
+          ->delimiter(',');
+      sub.add_option("--finish-line", options->finishLine,
+                     "Finish line X1,Y1,X2,Y2 in world units (default 44,1,44,11)")
+          ->delimiter(',');
       sub.footer("Example: sgrl study --trainings 100 --map random --reward concise --penalty --json");
       return [options] { return run(*options); };
     }};

@@ -161,8 +161,9 @@ const CommandRegistration reg{
       sub.add_flag("--json", options->json, "Print the report as JSON");
       sub.add_option("--course-png", options->coursePng,
                      "Also drive the test course with the new policy and draw the run (paper Figure 8)");
-      sub.add_option("--sa", options->saPolicy, "SA policy file for --course-png with an OA policy "
-                                                "(default: train the default SA policy)");
+      sub.add_option("--sa", options->saPolicy,
+                     "SA policy file for --course-png with an OA policy "
+                     "(default: train the default SA policy)");
       sub.footer(
           "Example: sgrl train --mdp oa --map random --reward concise --penalty --samples 60000 --seed 0 -o oa.json");
       return [options] { return run(*options); };

@@ -33,23 +33,25 @@ void addMapSourceOptions(CLI::App& sub, MapSourceOptions& options) {
                  "or a baked level .nav (sgrl bake)")
       ->required();
   options.downsampleOption = sub.add_option("--downsample", options.downsample,
-                 "Merge N x N cells into one (integer >= 1; 1 keeps the map's cells)")
-      ->capture_default_str();
+                                            "Merge N x N cells into one (integer >= 1; 1 keeps the map's cells)")
+                                 ->capture_default_str();
   options.downsamplePolicyOption = sub.add_option("--downsample-policy", options.downsamplePolicy,
-                 "When a merged cell is blocked: any (conservative), majority or all")
-      ->capture_default_str();
-  options.robotRadiusOption = sub.add_option("--robot-radius", options.robotRadius, "Robot radius in world units (> 0) for alert areas")
-      ->capture_default_str();
-  options.safetyOption = sub.add_option("--safety", options.safetyDistance,
-                 "Safety distance in world units (>= 0); alert cells are closer than radius + safety")
-      ->capture_default_str();
+                                                  "When a merged cell is blocked: any (conservative), majority or all")
+                                       ->capture_default_str();
+  options.robotRadiusOption =
+      sub.add_option("--robot-radius", options.robotRadius, "Robot radius in world units (> 0) for alert areas")
+          ->capture_default_str();
+  options.safetyOption =
+      sub.add_option("--safety", options.safetyDistance,
+                     "Safety distance in world units (>= 0); alert cells are closer than radius + safety")
+          ->capture_default_str();
 }
 
 namespace {
 
 Result<MapSource> loadNavSource(const MapSourceOptions& options) {
-  for (const CLI::Option* fixed : {options.downsampleOption, options.downsamplePolicyOption, options.robotRadiusOption,
-                                   options.safetyOption})
+  for (const CLI::Option* fixed :
+       {options.downsampleOption, options.downsamplePolicyOption, options.robotRadiusOption, options.safetyOption})
     if (fixed != nullptr && fixed->count() > 0)
       return Error{fixed->get_name() + " does not apply to the baked level '" + options.path +
                    "' (its cells and alert areas were fixed by sgrl bake); bake it again to change them"};

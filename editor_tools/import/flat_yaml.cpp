@@ -88,7 +88,8 @@ Result<FlatYaml> parseFlatYaml(std::string_view text, const std::string& source,
       return importError(source, lineWhere(lineNumber), "expected 'key: value', got " + quoted(trim(line)));
     const std::string key(trim(line.substr(0, colon)));
     if (key.empty() || key.find_first_of(" \t'\"[]{}") != std::string::npos)
-      return importError(source, lineWhere(lineNumber), "bad key " + quoted(key) + "; expected a plain word before ':'");
+      return importError(source, lineWhere(lineNumber),
+                         "bad key " + quoted(key) + "; expected a plain word before ':'");
     if (result.count(key))
       return importError(source, lineWhere(lineNumber) + ", key '" + key + "'",
                          "duplicate key (first on line " + std::to_string(result[key].line) + ")");
@@ -121,11 +122,10 @@ Result<FlatYaml> parseFlatYaml(std::string_view text, const std::string& source,
         while (true) {
           const std::size_t comma = inner.find(',');
           std::string item;
-          if (!unquote(inner.substr(0, comma), item) || item.empty() ||
-              item.find_first_of("[]{}") != std::string::npos)
-            return importError(source, lineWhere(lineNumber) + ", key '" + key + "'",
-                               "bad list item " + quoted(trim(inner.substr(0, comma))) +
-                                   "; expected [a, b, c] of plain values");
+          if (!unquote(inner.substr(0, comma), item) || item.empty() || item.find_first_of("[]{}") != std::string::npos)
+            return importError(
+                source, lineWhere(lineNumber) + ", key '" + key + "'",
+                "bad list item " + quoted(trim(inner.substr(0, comma))) + "; expected [a, b, c] of plain values");
           value.items.push_back(item);
           if (comma == std::string_view::npos) break;
           inner.remove_prefix(comma + 1);

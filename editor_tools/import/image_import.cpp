@@ -48,20 +48,22 @@ int DecodedImage::alpha(int column, int rowFromTop) const {
 }
 
 Result<DecodedImage> decodeImage(std::string_view bytes, const std::string& source) {
-  if (bytes.empty()) return detail::importError(source, "image", "file is empty; expected a PNG, PGM (P5) or BMP image");
+  if (bytes.empty())
+    return detail::importError(source, "image", "file is empty; expected a PNG, PGM (P5) or BMP image");
   if (bytes.size() > static_cast<std::size_t>(INT_MAX))
     return detail::importError(source, "image", "file is larger than 2 GiB");
   if (!hasSupportedSignature(bytes))
-    return detail::importError(source, "image", "unsupported format (starts with " + detail::quoted(bytes.substr(0, 4)) +
-                                                    "); expected a PNG, binary PGM (P5) or BMP image");
-  if (const auto problem = detail::truncatedRasterProblem(bytes))
-    return detail::importError(source, "image", *problem);
+    return detail::importError(source, "image",
+                               "unsupported format (starts with " + detail::quoted(bytes.substr(0, 4)) +
+                                   "); expected a PNG, binary PGM (P5) or BMP image");
+  if (const auto problem = detail::truncatedRasterProblem(bytes)) return detail::importError(source, "image", *problem);
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int length = static_cast<int>(bytes.size());
   int width = 0, height = 0, channels = 0;
   if (!stbi_info_from_memory(data, length, &width, &height, &channels))
-    return detail::importError(source, "image", std::string("cannot decode (") + stbi_failure_reason() +
-                                                    "); expected a PNG, binary PGM (P5) or BMP image");
+    return detail::importError(
+        source, "image",
+        std::string("cannot decode (") + stbi_failure_reason() + "); expected a PNG, binary PGM (P5) or BMP image");
   // A BMP with a negative height stores its rows top-down; stbi_info reports the header
   // value as is, while stbi_load flips the sign. Other formats never report a negative size.
   const bool isBmp = bytes.substr(0, 2) == "BM";
@@ -71,16 +73,17 @@ Result<DecodedImage> decodeImage(std::string_view bytes, const std::string& sour
                                std::to_string(width) + " x " + std::to_string(rows) + " pixels is empty or too large");
   std::unique_ptr<stbi_uc, StbFree> decoded(stbi_load_from_memory(data, length, &width, &height, &channels, 0));
   if (!decoded)
-    return detail::importError(source, "image", std::string("cannot decode (") + stbi_failure_reason() +
-                                                    "); expected a PNG, binary PGM (P5) or BMP image");
+    return detail::importError(
+        source, "image",
+        std::string("cannot decode (") + stbi_failure_reason() + "); expected a PNG, binary PGM (P5) or BMP image");
   if (channels < 1 || channels > 4)
     return detail::importError(source, "image", "unsupported channel count " + std::to_string(channels));
   DecodedImage image;
   image.width = width;
   image.height = height;
   image.channels = channels;
-  const std::size_t size = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
-                           static_cast<std::size_t>(channels);
+  const std::size_t size =
+      static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * static_cast<std::size_t>(channels);
   image.pixels.assign(decoded.get(), decoded.get() + size);
   return image;
 }

@@ -13,7 +13,8 @@ namespace {
 Result<ImportedMap> importByExtension(const std::string& path, const ImportOptions& options) {
   const std::string extension = detail::lowerExtension(path);
   if (extension == ".map") return importMovingAiMap(path);
-  if (extension == ".png" || extension == ".pgm" || extension == ".bmp") return importImageMap(path, options.imageThreshold);
+  if (extension == ".png" || extension == ".pgm" || extension == ".bmp")
+    return importImageMap(path, options.imageThreshold);
   if (extension == ".yaml" || extension == ".yml") return importRosMap(path);
   if (extension == ".tmj" || extension == ".json") return importTiledJson(path, options);
   if (extension == ".tmx") return importTiledTmx(path, options);

@@ -16,17 +16,17 @@ namespace sgrl::tools {
 using DownsamplePolicy = sgrl::DownsamplePolicy;
 
 struct ImportOptions {
-  double imageThreshold = 0.5;          ///< plain images: occupancy (1 - brightness) above this is blocked; in [0, 1]
-  std::string tiledCollisionLayer;      ///< Tiled: layer name to use; empty = auto (see docs/importing-maps.md)
-  std::string tiledCollisionProperty = "collision"; ///< Tiled: bool tile/layer property marking blocked tiles
-  int downsampleFactor = 1;             ///< >= 1; coarse cell = factor x factor fine cells
+  double imageThreshold = 0.5;      ///< plain images: occupancy (1 - brightness) above this is blocked; in [0, 1]
+  std::string tiledCollisionLayer;  ///< Tiled: layer name to use; empty = auto (see docs/importing-maps.md)
+  std::string tiledCollisionProperty = "collision";  ///< Tiled: bool tile/layer property marking blocked tiles
+  int downsampleFactor = 1;                          ///< >= 1; coarse cell = factor x factor fine cells
   DownsamplePolicy downsamplePolicy = DownsamplePolicy::AnyBlocked;
 };
 
 struct ImportedMap {
-  Grid grid;               ///< row 0 at the bottom (rows flipped from top-down formats)
+  Grid grid;  ///< row 0 at the bottom (rows flipped from top-down formats)
   std::string sourcePath;
-  std::string format;      ///< "movingai", "image", "ros", "tiled-json", "tiled-tmx"
+  std::string format;  ///< "movingai", "image", "ros", "tiled-json", "tiled-tmx"
 };
 
 /// Picks the importer from the extension (case-insensitive): .map, .png/.pgm/.bmp,

@@ -63,9 +63,7 @@ std::string lowerExtension(const std::string& path) {
   return toLower(std::filesystem::path(path).extension().string());
 }
 
-std::string parentFolder(const std::string& path) {
-  return std::filesystem::path(path).parent_path().string();
-}
+std::string parentFolder(const std::string& path) { return std::filesystem::path(path).parent_path().string(); }
 
 std::string resolveRelative(const std::string& base, const std::string& relative) {
   const std::filesystem::path rel(relative);

@@ -53,17 +53,19 @@ Result<Grid> parseMovingAiMap(std::string_view text, const std::string& source) 
     const std::string_view value = space == std::string_view::npos ? std::string_view{} : line.substr(space + 1);
     if (key == "type") {
       if (detail::trim(value) != "octile")
-        return importError(source, where, "type " + detail::quoted(detail::trim(value)) +
-                                              " is not supported; expected 'type octile'");
+        return importError(source, where,
+                           "type " + detail::quoted(detail::trim(value)) + " is not supported; expected 'type octile'");
     } else if (key == "height" || key == "width") {
       const auto number = detail::parseInteger(value);
       if (!number || *number <= 0 || *number > detail::kMaxImportCells)
-        return importError(source, where, std::string(key) + " " + detail::quoted(value) +
-                                              " is not valid; expected a positive integer");
+        return importError(
+            source, where,
+            std::string(key) + " " + detail::quoted(value) + " is not valid; expected a positive integer");
       (key == "height" ? height : width) = *number;
     } else {
-      return importError(source, where, "unexpected header line " + detail::quoted(line) +
-                                            "; expected 'type octile', 'height H', 'width W' or 'map'");
+      return importError(source, where,
+                         "unexpected header line " + detail::quoted(line) +
+                             "; expected 'type octile', 'height H', 'width W' or 'map'");
     }
   }
   if (!sawMapLine)
@@ -71,8 +73,8 @@ Result<Grid> parseMovingAiMap(std::string_view text, const std::string& source) 
   if (height < 0) return importError(source, "header", "missing 'height H' line before 'map'");
   if (width < 0) return importError(source, "header", "missing 'width W' line before 'map'");
   if (width * height > detail::kMaxImportCells)
-    return importError(source, "header", "map of " + std::to_string(width) + " x " + std::to_string(height) +
-                                             " cells is too large");
+    return importError(source, "header",
+                       "map of " + std::to_string(width) + " x " + std::to_string(height) + " cells is too large");
 
   // Rows: exactly `height` rows of `width` characters, then only blank lines.
   const std::size_t rowCount = static_cast<std::size_t>(height);
@@ -90,9 +92,9 @@ Result<Grid> parseMovingAiMap(std::string_view text, const std::string& source) 
   for (std::size_t r = 0; r < rowCount; ++r) {
     const Line& row = lines[next + r];
     if (row.text.size() != static_cast<std::size_t>(width))
-      return importError(source, lineWhere(row.number),
-                         "map row has " + std::to_string(row.text.size()) + " characters; expected width " +
-                             std::to_string(width));
+      return importError(
+          source, lineWhere(row.number),
+          "map row has " + std::to_string(row.text.size()) + " characters; expected width " + std::to_string(width));
   }
   Grid grid(static_cast<int>(width), static_cast<int>(height));
   for (std::size_t r = 0; r < rowCount; ++r) {
@@ -101,11 +103,17 @@ Result<Grid> parseMovingAiMap(std::string_view text, const std::string& source) 
     for (int x = 0; x < static_cast<int>(width); ++x) {
       const char c = row.text[static_cast<std::size_t>(x)];
       switch (c) {
-        case '.': case 'G': case 'S': break;
-        case '@': case 'O': case 'T': case 'W': grid.setBlocked(x, y); break;
+        case '.':
+        case 'G':
+        case 'S': break;
+        case '@':
+        case 'O':
+        case 'T':
+        case 'W': grid.setBlocked(x, y); break;
         default:
           return importError(source, lineWhere(row.number) + ", column " + std::to_string(x + 1),
-                             "unknown terrain " + detail::quoted(std::string_view(&row.text[static_cast<std::size_t>(x)], 1)) +
+                             "unknown terrain " +
+                                 detail::quoted(std::string_view(&row.text[static_cast<std::size_t>(x)], 1)) +
                                  "; expected one of . G S (passable) or @ O T W (blocked)");
       }
     }

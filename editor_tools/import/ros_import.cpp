@@ -23,8 +23,9 @@ Result<double> realField(const FlatYaml& yaml, const std::string& source, const 
   const auto value = it->second.isList ? std::nullopt : detail::parseReal(it->second.scalar);
   if (!value || *value > high || (lowInclusive ? *value < low : *value <= low))
     return importError(source, fieldWhere(it->second, key),
-                       detail::quoted(it->second.isList ? "[...]" : it->second.scalar) + " is not valid; expected a number in " +
-                           (lowInclusive ? "[" : "(") + std::to_string(low) + ", " + std::to_string(high) + "]");
+                       detail::quoted(it->second.isList ? "[...]" : it->second.scalar) +
+                           " is not valid; expected a number in " + (lowInclusive ? "[" : "(") + std::to_string(low) +
+                           ", " + std::to_string(high) + "]");
   return *value;
 }
 
@@ -37,7 +38,8 @@ Result<RosMapInfo> parseRosMapYaml(std::string_view text, const std::string& yam
   RosMapInfo info;
 
   const auto image = yaml.find("image");
-  if (image == yaml.end()) return importError(yamlPath, "field 'image'", "missing; add 'image: <file next to the yaml>'");
+  if (image == yaml.end())
+    return importError(yamlPath, "field 'image'", "missing; add 'image: <file next to the yaml>'");
   if (image->second.isList || image->second.scalar.empty())
     return importError(yamlPath, fieldWhere(image->second, "image"), "expected a file name");
   info.imagePath = detail::resolveRelative(detail::parentFolder(yamlPath), image->second.scalar);
@@ -68,9 +70,12 @@ Result<RosMapInfo> parseRosMapYaml(std::string_view text, const std::string& yam
 
   if (const auto negate = yaml.find("negate"); negate != yaml.end()) {
     const std::string value = negate->second.isList ? "" : detail::toLower(negate->second.scalar);
-    if (value == "0" || value == "false") info.negate = false;
-    else if (value == "1" || value == "true") info.negate = true;
-    else return importError(yamlPath, fieldWhere(negate->second, "negate"), "expected 0 or 1");
+    if (value == "0" || value == "false")
+      info.negate = false;
+    else if (value == "1" || value == "true")
+      info.negate = true;
+    else
+      return importError(yamlPath, fieldWhere(negate->second, "negate"), "expected 0 or 1");
   }
 
   auto occupied = realField(yaml, yamlPath, "occupied_thresh", 0.0, 1.0, true);
@@ -80,14 +85,19 @@ Result<RosMapInfo> parseRosMapYaml(std::string_view text, const std::string& yam
   info.occupiedThresh = *occupied;
   info.freeThresh = *freeThresh;
   if (info.freeThresh > info.occupiedThresh)
-    return importError(yamlPath, "field 'free_thresh'", "is above occupied_thresh; expected free_thresh <= occupied_thresh");
+    return importError(yamlPath, "field 'free_thresh'",
+                       "is above occupied_thresh; expected free_thresh <= occupied_thresh");
 
   if (const auto mode = yaml.find("mode"); mode != yaml.end()) {
     const std::string value = mode->second.isList ? "" : detail::toLower(mode->second.scalar);
-    if (value == "trinary") info.mode = RosMapMode::Trinary;
-    else if (value == "scale") info.mode = RosMapMode::Scale;
-    else if (value == "raw") info.mode = RosMapMode::Raw;
-    else return importError(yamlPath, fieldWhere(mode->second, "mode"), "expected trinary, scale or raw");
+    if (value == "trinary")
+      info.mode = RosMapMode::Trinary;
+    else if (value == "scale")
+      info.mode = RosMapMode::Scale;
+    else if (value == "raw")
+      info.mode = RosMapMode::Raw;
+    else
+      return importError(yamlPath, fieldWhere(mode->second, "mode"), "expected trinary, scale or raw");
   }
   return info;
 }

@@ -77,13 +77,15 @@ Result<ScenFile> parseScen(std::string_view text, const std::string& sourceName)
       continue;
     }
     if (fields.size() != 9)
-      return Error{where + "expected 9 fields (bucket, map, width, height, start x, start y, goal x, goal y, "
-                           "optimal length), found " + std::to_string(fields.size())};
+      return Error{where +
+                   "expected 9 fields (bucket, map, width, height, start x, start y, goal x, goal y, "
+                   "optimal length), found " +
+                   std::to_string(fields.size())};
     ScenQuery query;
     query.line = lineNumber;
     query.mapName = std::string(fields[1]);
-    int* const ints[] = {&query.bucket, nullptr, &query.mapWidth, &query.mapHeight,
-                         &query.start.x, &query.start.y, &query.goal.x, &query.goal.y};
+    int* const ints[] = {&query.bucket,  nullptr,        &query.mapWidth, &query.mapHeight,
+                         &query.start.x, &query.start.y, &query.goal.x,   &query.goal.y};
     static const char* const names[] = {"bucket", "map", "width", "height", "start x", "start y", "goal x", "goal y"};
     for (int f = 0; f < 8; ++f) {
       if (ints[f] == nullptr) continue;
@@ -91,15 +93,13 @@ Result<ScenFile> parseScen(std::string_view text, const std::string& sourceName)
         return Error{where + "field " + std::to_string(f + 1) + " (" + names[f] + ") must be an integer, got " +
                      detail::quoted(fields[f])};
     }
-    if (query.mapWidth <= 0 || query.mapHeight <= 0)
-      return Error{where + "map width and height must be positive"};
+    if (query.mapWidth <= 0 || query.mapHeight <= 0) return Error{where + "map width and height must be positive"};
     const auto outside = [&](Cell c) { return c.x < 0 || c.y < 0 || c.x >= query.mapWidth || c.y >= query.mapHeight; };
     if (outside(query.start) || outside(query.goal))
       return Error{where + "start or goal lies outside the " + std::to_string(query.mapWidth) + " x " +
                    std::to_string(query.mapHeight) + " map"};
     if (!parseDouble(fields[8], query.optimalLength) || query.optimalLength < 0.0)
-      return Error{where + "field 9 (optimal length) must be a non-negative number, got " +
-                   detail::quoted(fields[8])};
+      return Error{where + "field 9 (optimal length) must be a non-negative number, got " + detail::quoted(fields[8])};
     query.tolerance = toleranceFor(fields[8], query.optimalLength, scen.version == "1.0");
     scen.queries.push_back(std::move(query));
     if (end == text.size()) break;

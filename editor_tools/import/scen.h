@@ -22,14 +22,14 @@ struct ScenQuery {
   std::string mapName;  ///< as written, may carry a folder prefix; match by file name only
   int mapWidth = 0;
   int mapHeight = 0;
-  Cell start;           ///< as in the file: column, row from the top
-  Cell goal;            ///< as in the file: column, row from the top
+  Cell start;                  ///< as in the file: column, row from the top
+  Cell goal;                   ///< as in the file: column, row from the top
   double optimalLength = 0.0;  ///< cells; 0 with start != goal marks an unreachable query
   /// Allowed |ours - optimalLength| implied by how this row prints its length: 1e-5 for
   /// 8 decimals (computed with sqrt(2) = 1.414213562), max(1e-3, 1e-5 x length) for 6
   /// significant digits, 0.005 for 2 decimals; never above 0.005.
   double tolerance = 0.005;
-  int line = 0;         ///< 1-based line number in the file
+  int line = 0;  ///< 1-based line number in the file
   bool unreachable() const { return optimalLength == 0.0 && !(start == goal); }
 };
 

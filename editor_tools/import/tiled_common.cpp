@@ -10,13 +10,16 @@ namespace sgrl::tools::detail {
 Status checkTiledBlockSize(std::int64_t x, std::int64_t y, std::int64_t width, std::int64_t height,
                            const std::string& source, const std::string& where) {
   if (width <= 0 || height <= 0)
-    return importError(source, where, "size " + std::to_string(width) + " x " + std::to_string(height) +
-                                          " is not valid; expected positive width and height");
+    return importError(source, where,
+                       "size " + std::to_string(width) + " x " + std::to_string(height) +
+                           " is not valid; expected positive width and height");
   // Each side is checked before the product, which could overflow for garbled sizes.
   if (width > kMaxTiledCoordinate || height > kMaxTiledCoordinate || width * height > kMaxImportCells)
-    return importError(source, where, "size " + std::to_string(width) + " x " + std::to_string(height) + " is too large");
+    return importError(source, where,
+                       "size " + std::to_string(width) + " x " + std::to_string(height) + " is too large");
   if (!magnitudeAtMost(x, kMaxTiledCoordinate) || !magnitudeAtMost(y, kMaxTiledCoordinate))
-    return importError(source, where, "position (" + std::to_string(x) + ", " + std::to_string(y) + ") is out of range");
+    return importError(source, where,
+                       "position (" + std::to_string(x) + ", " + std::to_string(y) + ") is out of range");
   return Status::success();
 }
 
@@ -26,7 +29,8 @@ Result<std::vector<std::uint32_t>> loadExternalTileset(const std::string& path, 
   const std::string extension = lowerExtension(path);
   if (extension == ".tsx" || extension == ".xml") return parseTsxTilesetText(*text, path, property);
   if (extension == ".tsj" || extension == ".json") return parseJsonTilesetText(*text, path, property);
-  return importError(path, "tileset", "unknown tileset extension " + quoted(extension) + "; expected .tsj, .json or .tsx");
+  return importError(path, "tileset",
+                     "unknown tileset extension " + quoted(extension) + "; expected .tsj, .json or .tsx");
 }
 
 Status addTilesetCollisionGids(TiledMapData& map, std::int64_t firstGid, const std::vector<std::uint32_t>& localIds,
@@ -126,8 +130,9 @@ Result<Grid> buildTiledGrid(TiledMapData map, const ImportOptions& options, cons
     if (chosen.empty()) {
       std::string names;
       for (const auto& layer : map.layers) names += (names.empty() ? "'" : ", '") + layer.name + "'";
-      return importError(source, "layers", "no tile layer named '" + options.tiledCollisionLayer +
-                                               "' (option tiledCollisionLayer); tile layers are " + names);
+      return importError(source, "layers",
+                         "no tile layer named '" + options.tiledCollisionLayer +
+                             "' (option tiledCollisionLayer); tile layers are " + names);
     }
   }
   if (chosen.empty())
@@ -153,8 +158,9 @@ Result<Grid> buildTiledGrid(TiledMapData map, const ImportOptions& options, cons
   }
   const std::int64_t width = bounds.maxX - bounds.minX, height = bounds.maxY - bounds.minY;
   if (width <= 0 || height <= 0 || width * height > kMaxImportCells)
-    return importError(source, map.infinite ? "chunks" : "width/height",
-                       "map of " + std::to_string(width) + " x " + std::to_string(height) + " tiles is empty or too large");
+    return importError(
+        source, map.infinite ? "chunks" : "width/height",
+        "map of " + std::to_string(width) + " x " + std::to_string(height) + " tiles is empty or too large");
 
   for (const TiledTileLayer* layer : chosen)
     for (const auto& block : layer->blocks)

@@ -37,8 +37,8 @@ struct TiledTileLayer {
 struct TiledMapData {
   std::int64_t width = 0, height = 0;  ///< map size in tiles (finite maps)
   bool infinite = false;
-  std::vector<TiledTileLayer> layers;           ///< tile layers in document order, groups flattened
-  std::vector<std::uint32_t> collisionGids;     ///< GIDs of tileset tiles with <property> = true (sorted)
+  std::vector<TiledTileLayer> layers;        ///< tile layers in document order, groups flattened
+  std::vector<std::uint32_t> collisionGids;  ///< GIDs of tileset tiles with <property> = true (sorted)
 };
 
 /// How a layer's data is stored.

@@ -30,8 +30,8 @@ Result<std::string> decodeBase64(std::string_view text, const std::string& sourc
   for (char c : text)
     if (!isSpace(c)) symbols += c;
   if (symbols.size() % 4 != 0)
-    return importError(source, where, "base64 data has " + std::to_string(symbols.size()) +
-                                          " characters; expected a multiple of 4");
+    return importError(source, where,
+                       "base64 data has " + std::to_string(symbols.size()) + " characters; expected a multiple of 4");
   std::size_t padding = 0;
   while (padding < 2 && padding < symbols.size() && symbols[symbols.size() - 1 - padding] == '=') ++padding;
   std::string bytes;
@@ -41,8 +41,9 @@ Result<std::string> decodeBase64(std::string_view text, const std::string& sourc
   for (std::size_t i = 0; i < symbols.size() - padding; ++i) {
     const int value = base64Value(symbols[i]);
     if (value < 0)
-      return importError(source, where, "invalid base64 character " + quoted(std::string_view(&symbols[i], 1)) +
-                                            " at symbol " + std::to_string(i) + "; expected A-Z a-z 0-9 + / =");
+      return importError(source, where,
+                         "invalid base64 character " + quoted(std::string_view(&symbols[i], 1)) + " at symbol " +
+                             std::to_string(i) + "; expected A-Z a-z 0-9 + / =");
     accumulator = (accumulator << 6) | static_cast<std::uint32_t>(value);
     bits += 6;
     if (bits >= 8) {
@@ -76,14 +77,16 @@ Result<std::string> inflateBytes(std::string_view input, bool gzip, std::size_t 
     if (status == Z_BUF_ERROR && stream.avail_in == 0)
       return importError(source, where, std::string(name) + " data is truncated");
     if (status != Z_OK && status != Z_BUF_ERROR)
-      return importError(source, where, std::string(name) + " data is corrupt (" +
-                                            (stream.msg ? stream.msg : "error " + std::to_string(status)) + ")");
+      return importError(source, where,
+                         std::string(name) + " data is corrupt (" +
+                             (stream.msg ? stream.msg : "error " + std::to_string(status)) + ")");
   }
   if (stream.total_out != expected)
-    return importError(source, where, std::string(name) + " data decompresses to " +
-                                          (stream.total_out > expected ? "more than " + std::to_string(expected)
-                                                                       : std::to_string(stream.total_out)) +
-                                          " bytes; expected " + std::to_string(expected) + " (4 per tile)");
+    return importError(
+        source, where,
+        std::string(name) + " data decompresses to " +
+            (stream.total_out > expected ? "more than " + std::to_string(expected) : std::to_string(stream.total_out)) +
+            " bytes; expected " + std::to_string(expected) + " (4 per tile)");
   output.resize(expected);
   return output;
 }
@@ -107,14 +110,13 @@ Result<std::string> zstdBytes(std::string_view input, std::size_t expected, cons
       return importError(source, where, std::string("zstd data is corrupt (") + ZSTD_getErrorName(status) + ")");
     if (status == 0 && in.pos == in.size) break;  // frame(s) complete, input consumed
     // Output room left and no input left: everything decodable has been flushed.
-    if (in.pos == in.size && out.pos < out.size)
-      return importError(source, where, "zstd data is truncated");
+    if (in.pos == in.size && out.pos < out.size) return importError(source, where, "zstd data is truncated");
   }
   if (out.pos != expected)
-    return importError(source, where, "zstd data decompresses to " +
-                                          (out.pos > expected ? "more than " + std::to_string(expected)
-                                                              : std::to_string(out.pos)) +
-                                          " bytes; expected " + std::to_string(expected) + " (4 per tile)");
+    return importError(source, where,
+                       "zstd data decompresses to " +
+                           (out.pos > expected ? "more than " + std::to_string(expected) : std::to_string(out.pos)) +
+                           " bytes; expected " + std::to_string(expected) + " (4 per tile)");
   output.resize(expected);
   return output;
 }
@@ -131,18 +133,20 @@ Result<std::vector<std::uint32_t>> decodeCsv(std::string_view text, std::int64_t
     if (field.empty() && last && !gids.empty()) break;  // a trailing comma
     const auto value = parseInteger(field);
     if (!value || *value < 0 || *value > 0xFFFFFFFFll)
-      return importError(source, where, "CSV item " + std::to_string(gids.size() + 1) + " " + quoted(field) +
-                                            " is not a tile GID; expected an unsigned 32-bit integer");
+      return importError(source, where,
+                         "CSV item " + std::to_string(gids.size() + 1) + " " + quoted(field) +
+                             " is not a tile GID; expected an unsigned 32-bit integer");
     gids.push_back(static_cast<std::uint32_t>(*value) & kTiledGidMask);
     if (static_cast<std::int64_t>(gids.size()) > count) break;
     if (last) break;
     pos = comma + 1;
   }
   if (static_cast<std::int64_t>(gids.size()) != count)
-    return importError(source, where, "CSV data has " +
-                                          (static_cast<std::int64_t>(gids.size()) > count ? "more than " + std::to_string(count)
-                                                                                          : std::to_string(gids.size())) +
-                                          " tiles; expected width x height = " + std::to_string(count));
+    return importError(source, where,
+                       "CSV data has " +
+                           (static_cast<std::int64_t>(gids.size()) > count ? "more than " + std::to_string(count)
+                                                                           : std::to_string(gids.size())) +
+                           " tiles; expected width x height = " + std::to_string(count));
   return gids;
 }
 
@@ -153,20 +157,23 @@ Result<std::vector<std::uint32_t>> decodeTiledData(std::string_view text, const 
                                                    const std::string& where) {
   if (encoding.encoding == "csv") {
     if (!encoding.compression.empty())
-      return importError(source, where, "compression " + quoted(encoding.compression) +
-                                            " is not allowed with csv encoding; expected none");
+      return importError(
+          source, where,
+          "compression " + quoted(encoding.compression) + " is not allowed with csv encoding; expected none");
     return decodeCsv(text, count, source, where);
   }
   if (encoding.encoding != "base64")
-    return importError(source, where, "encoding " + quoted(encoding.encoding) + " is not supported; expected csv or base64");
+    return importError(source, where,
+                       "encoding " + quoted(encoding.encoding) + " is not supported; expected csv or base64");
   auto bytes = decodeBase64(text, source, where);
   if (!bytes) return bytes.error();
   const auto expected = static_cast<std::size_t>(count) * 4;
   std::string raw;
   if (encoding.compression.empty()) {
     if (bytes->size() != expected)
-      return importError(source, where, "base64 data holds " + std::to_string(bytes->size()) + " bytes; expected " +
-                                            std::to_string(expected) + " (4 per tile)");
+      return importError(source, where,
+                         "base64 data holds " + std::to_string(bytes->size()) + " bytes; expected " +
+                             std::to_string(expected) + " (4 per tile)");
     raw = std::move(*bytes);
   } else if (encoding.compression == "zlib" || encoding.compression == "gzip") {
     auto inflated = inflateBytes(*bytes, encoding.compression == "gzip", expected, source, where);
@@ -177,8 +184,9 @@ Result<std::vector<std::uint32_t>> decodeTiledData(std::string_view text, const 
     if (!decompressed) return decompressed.error();
     raw = std::move(*decompressed);
   } else {
-    return importError(source, where, "compression " + quoted(encoding.compression) +
-                                          " is not supported; expected none, zlib, gzip or zstd");
+    return importError(
+        source, where,
+        "compression " + quoted(encoding.compression) + " is not supported; expected none, zlib, gzip or zstd");
   }
   std::vector<std::uint32_t> gids(static_cast<std::size_t>(count));
   for (std::size_t i = 0; i < gids.size(); ++i) {

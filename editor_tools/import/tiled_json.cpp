@@ -12,11 +12,13 @@ namespace {
 using detail::importError;
 using nlohmann::json;
 
-Result<std::int64_t> intField(const json& object, const char* key, const std::string& source, const std::string& where) {
+Result<std::int64_t> intField(const json& object, const char* key, const std::string& source,
+                              const std::string& where) {
   const auto it = object.find(key);
   if (it == object.end()) return importError(source, where + ", field '" + key + "'", "missing; expected an integer");
   if (!it->is_number_integer())
-    return importError(source, where + ", field '" + key + "'", "is " + std::string(it->type_name()) + "; expected an integer");
+    return importError(source, where + ", field '" + key + "'",
+                       "is " + std::string(it->type_name()) + "; expected an integer");
   if (it->is_number_unsigned()) {
     const auto value = it->get<std::uint64_t>();
     if (value > static_cast<std::uint64_t>(detail::kMaxImportCells))
@@ -31,7 +33,8 @@ Result<std::string> optionalString(const json& object, const char* key, const st
   const auto it = object.find(key);
   if (it == object.end() || it->is_null()) return std::string();
   if (!it->is_string())
-    return importError(source, where + ", field '" + key + "'", "is " + std::string(it->type_name()) + "; expected a string");
+    return importError(source, where + ", field '" + key + "'",
+                       "is " + std::string(it->type_name()) + "; expected a string");
   return it->get<std::string>();
 }
 
@@ -48,8 +51,8 @@ bool hasTrueProperty(const json& owner, const std::string& property) {
   if (it == owner.end()) return false;
   if (it->is_array()) {
     for (const json& entry : *it)
-      if (entry.is_object() && entry.value("name", json()).is_string() && entry["name"].get<std::string>() == property &&
-          entry.contains("value") && truthyJson(entry["value"]))
+      if (entry.is_object() && entry.value("name", json()).is_string() &&
+          entry["name"].get<std::string>() == property && entry.contains("value") && truthyJson(entry["value"]))
         return true;
     return false;
   }
@@ -69,7 +72,8 @@ Result<std::vector<std::uint32_t>> collisionTileIds(const json& tileset, const s
       if (!tile.is_object()) return importError(source, tileWhere, "expected a tile object");
       auto id = intField(tile, "id", source, tileWhere);
       if (!id) return id.error();
-      if (*id < 0 || *id > detail::kTiledGidMask) return importError(source, tileWhere + ", field 'id'", "is out of range");
+      if (*id < 0 || *id > detail::kTiledGidMask)
+        return importError(source, tileWhere + ", field 'id'", "is out of range");
       if (hasTrueProperty(tile, property)) ids.push_back(static_cast<std::uint32_t>(*id));
     }
   }
@@ -77,7 +81,8 @@ Result<std::vector<std::uint32_t>> collisionTileIds(const json& tileset, const s
     for (const auto& [key, properties] : old->items()) {
       const auto id = detail::parseInteger(key);
       if (!id || *id < 0 || *id > detail::kTiledGidMask)
-        return importError(source, where + ", field 'tileproperties'", "key " + detail::quoted(key) + " is not a tile id");
+        return importError(source, where + ", field 'tileproperties'",
+                           "key " + detail::quoted(key) + " is not a tile id");
       if (properties.is_object() && properties.contains(property) && truthyJson(properties[property]))
         ids.push_back(static_cast<std::uint32_t>(*id));
     }
@@ -111,15 +116,16 @@ Status readTilesets(const json& root, detail::TiledMapData& map, const std::stri
 }
 
 // Data of one finite layer or one chunk: a JSON array of GIDs or an encoded string.
-Result<std::vector<std::uint32_t>> readData(const json& owner, const detail::TiledEncoding& encoding, std::int64_t count,
-                                            const std::string& source, const std::string& where) {
+Result<std::vector<std::uint32_t>> readData(const json& owner, const detail::TiledEncoding& encoding,
+                                            std::int64_t count, const std::string& source, const std::string& where) {
   const auto data = owner.find("data");
   const std::string dataWhere = where + ", field 'data'";
   if (data == owner.end()) return importError(source, dataWhere, "missing; expected the layer's tiles");
   if (data->is_array()) {
     if (static_cast<std::int64_t>(data->size()) != count)
-      return importError(source, dataWhere, "has " + std::to_string(data->size()) +
-                                                " tiles; expected width x height = " + std::to_string(count));
+      return importError(
+          source, dataWhere,
+          "has " + std::to_string(data->size()) + " tiles; expected width x height = " + std::to_string(count));
     std::vector<std::uint32_t> gids;
     gids.reserve(data->size());
     for (std::size_t i = 0; i < data->size(); ++i) {
@@ -132,11 +138,12 @@ Result<std::vector<std::uint32_t>> readData(const json& owner, const detail::Til
   }
   if (data->is_string()) {
     if (encoding.encoding != "base64")
-      return importError(source, where + ", field 'encoding'", "is " + detail::quoted(encoding.encoding) +
-                                                                   " but data is a string; expected base64");
+      return importError(source, where + ", field 'encoding'",
+                         "is " + detail::quoted(encoding.encoding) + " but data is a string; expected base64");
     return detail::decodeTiledData(data->get<std::string>(), encoding, count, source, dataWhere);
   }
-  return importError(source, dataWhere, "is " + std::string(data->type_name()) + "; expected an array or a base64 string");
+  return importError(source, dataWhere,
+                     "is " + std::string(data->type_name()) + "; expected an array or a base64 string");
 }
 
 Status readTileLayer(const json& layer, bool inheritedProperty, detail::TiledMapData& map, const std::string& source,
@@ -176,7 +183,8 @@ Status readTileLayer(const json& layer, bool inheritedProperty, detail::TiledMap
       const std::string chunkWhere = named + ", chunks[" + std::to_string(i) + "]";
       if (!chunk.is_object()) return importError(source, chunkWhere, "expected a chunk object");
       detail::TiledBlock block;
-      for (auto [key, target] : {std::pair{"x", &block.x}, {"y", &block.y}, {"width", &block.width}, {"height", &block.height}}) {
+      for (auto [key, target] :
+           {std::pair{"x", &block.x}, {"y", &block.y}, {"width", &block.width}, {"height", &block.height}}) {
         auto value = intField(chunk, key, source, chunkWhere);
         if (!value) return value.error();
         *target = *value;
@@ -197,7 +205,8 @@ Status readLayers(const json& owner, bool inheritedProperty, detail::TiledMapDat
                   const std::string& where, const std::string& property, int depth) {
   const auto layers = owner.find("layers");
   if (layers == owner.end() || !layers->is_array())
-    return importError(source, where.empty() ? "field 'layers'" : where + ", field 'layers'", "missing; expected an array of layers");
+    return importError(source, where.empty() ? "field 'layers'" : where + ", field 'layers'",
+                       "missing; expected an array of layers");
   if (depth > 64) return importError(source, where, "group layers nest too deeply");
   for (std::size_t i = 0; i < layers->size(); ++i) {
     const json& layer = (*layers)[i];
@@ -211,8 +220,9 @@ Status readLayers(const json& owner, bool inheritedProperty, detail::TiledMapDat
       const bool groupProperty = inheritedProperty || hasTrueProperty(layer, property);
       if (Status ok = readLayers(layer, groupProperty, map, source, layerWhere, property, depth + 1); !ok) return ok;
     } else if (*type != "objectgroup" && *type != "imagelayer") {
-      return importError(source, layerWhere + ", field 'type'",
-                         detail::quoted(*type) + " is not a layer type; expected tilelayer, group, objectgroup or imagelayer");
+      return importError(
+          source, layerWhere + ", field 'type'",
+          detail::quoted(*type) + " is not a layer type; expected tilelayer, group, objectgroup or imagelayer");
     }
   }
   return Status::success();
@@ -236,7 +246,8 @@ Result<Grid> parseJsonMap(std::string_view text, const std::string& path, const 
   auto orientation = optionalString(root, "orientation", path, "map");
   if (!orientation) return orientation.error();
   if (!orientation->empty() && *orientation != "orthogonal")
-    return importError(path, "field 'orientation'", detail::quoted(*orientation) + " is not supported; expected orthogonal");
+    return importError(path, "field 'orientation'",
+                       detail::quoted(*orientation) + " is not supported; expected orthogonal");
 
   detail::TiledMapData map;
   if (const auto infinite = root.find("infinite"); infinite != root.end()) {
@@ -248,7 +259,8 @@ Result<Grid> parseJsonMap(std::string_view text, const std::string& path, const 
     if (!width) return width.error();
     auto height = intField(root, "height", path, "map");
     if (!height) return height.error();
-    if (Status ok = detail::checkTiledBlockSize(0, 0, *width, *height, path, "map width/height"); !ok) return ok.error();
+    if (Status ok = detail::checkTiledBlockSize(0, 0, *width, *height, path, "map width/height"); !ok)
+      return ok.error();
     map.width = *width;
     map.height = *height;
   }

@@ -71,7 +71,8 @@ Status readTileset(const XMLElement& tileset, detail::TiledMapData& map, const s
   Result<std::vector<std::uint32_t>> ids = std::vector<std::uint32_t>{};
   if (!sourceFile.empty()) {
     ids = detail::loadExternalTileset(detail::resolveRelative(detail::parentFolder(path), sourceFile), property);
-    if (!ids) return importError(path, at(tileset) + ", attribute 'source'", "external tileset failed: " + ids.message());
+    if (!ids)
+      return importError(path, at(tileset) + ", attribute 'source'", "external tileset failed: " + ids.message());
   } else {
     ids = collisionTileIds(tileset, property, path);
     if (!ids) return ids.error();
@@ -96,8 +97,9 @@ Result<std::vector<std::uint32_t>> readData(const XMLElement& owner, const detai
       gids.push_back(static_cast<std::uint32_t>(*gid) & detail::kTiledGidMask);
     }
     if (static_cast<std::int64_t>(gids.size()) != count)
-      return importError(source, at(owner), std::to_string(gids.size()) + " <tile> elements; expected width x height = " +
-                                                std::to_string(count));
+      return importError(
+          source, at(owner),
+          std::to_string(gids.size()) + " <tile> elements; expected width x height = " + std::to_string(count));
     return gids;
   }
   const char* text = owner.GetText();
@@ -129,9 +131,11 @@ Status readTileLayer(const XMLElement& layer, bool inheritedProperty, detail::Ti
     if (!gids) return gids.error();
     tiles.blocks.push_back({0, 0, map.width, map.height, std::move(*gids)});
   } else {
-    for (const XMLElement* chunk = data->FirstChildElement("chunk"); chunk; chunk = chunk->NextSiblingElement("chunk")) {
+    for (const XMLElement* chunk = data->FirstChildElement("chunk"); chunk;
+         chunk = chunk->NextSiblingElement("chunk")) {
       detail::TiledBlock block;
-      for (auto [key, target] : {std::pair{"x", &block.x}, {"y", &block.y}, {"width", &block.width}, {"height", &block.height}}) {
+      for (auto [key, target] :
+           {std::pair{"x", &block.x}, {"y", &block.y}, {"width", &block.width}, {"height", &block.height}}) {
         auto value = intAttribute(*chunk, key, source);
         if (!value) return value.error();
         *target = *value;

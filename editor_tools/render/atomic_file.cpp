@@ -12,8 +12,7 @@ namespace sgrl::tools {
 namespace {
 
 Error writeError(const std::string& path, const std::string& reason) {
-  return Error{"cannot write '" + path + "': " + reason +
-               " (check that the folder exists and is writable)"};
+  return Error{"cannot write '" + path + "': " + reason + " (check that the folder exists and is writable)"};
 }
 
 }  // namespace

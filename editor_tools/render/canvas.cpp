@@ -39,9 +39,7 @@ bool insidePolygon(Vec2 p, std::span<const Vec2> poly) {
 Canvas::Canvas(Vec2 worldMin, Vec2 worldMax, double pixelsPerUnit, Color background)
     : worldMin_(worldMin), worldMax_(worldMax), pixelsPerUnit_(pixelsPerUnit > 0.0 ? pixelsPerUnit : 1.0) {
   // The small tolerance keeps an exact fit (e.g. 10 cells at 8 px) from gaining a pixel.
-  auto pixels = [&](double extent) {
-    return std::max(0, static_cast<int>(std::ceil(extent * pixelsPerUnit_ - 1e-6)));
-  };
+  auto pixels = [&](double extent) { return std::max(0, static_cast<int>(std::ceil(extent * pixelsPerUnit_ - 1e-6))); };
   image_ = Image(pixels(worldMax.x - worldMin.x), pixels(worldMax.y - worldMin.y), background);
 }
 
@@ -94,14 +92,16 @@ void Canvas::drawCircle(Vec2 centre, double radius, Color color, bool filled) {
   const double pad = r + half + 1.0;
   rasterize({c.x - pad, c.y - pad}, {c.x + pad, c.y + pad}, color, [&](Vec2 p) {
     const double d = std::hypot(p.x - c.x, p.y - c.y);
-    return filled ? edgeCoverage(r - d) : std::min(1.0, strokeWidth_) * edgeCoverage(std::max(half, 0.5) - std::abs(d - r));
+    return filled ? edgeCoverage(r - d)
+                  : std::min(1.0, strokeWidth_) * edgeCoverage(std::max(half, 0.5) - std::abs(d - r));
   });
 }
 
 void Canvas::drawPolygon(Span<const Vec2> vertices, Color color, bool filled) {
   if (vertices.empty() || !std::all_of(vertices.begin(), vertices.end(), finite)) return;
   if (!filled || vertices.size() < 3) {
-    for (std::size_t i = 0; i < vertices.size(); ++i) drawSegment(vertices[i], vertices[(i + 1) % vertices.size()], color);
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      drawSegment(vertices[i], vertices[(i + 1) % vertices.size()], color);
     return;
   }
   std::vector<Vec2> poly;

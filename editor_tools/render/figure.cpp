@@ -53,7 +53,8 @@ Image composeFigure(std::span<const FigurePanel> panels, PanelArrangement arrang
   int along = 0;
   int across = 0;
   for (const FigurePanel& panel : panels) {
-    const int slotWidth = std::max(panel.image.width(), panel.caption.empty() ? 0 : textWidth(panel.caption, style.captionScale));
+    const int slotWidth =
+        std::max(panel.image.width(), panel.caption.empty() ? 0 : textWidth(panel.caption, style.captionScale));
     const int slotHeight = panel.image.height() + captionHeight(panel, style);
     along += row ? slotWidth : slotHeight;
     across = std::max(across, row ? slotHeight : slotWidth);
@@ -65,8 +66,10 @@ Image composeFigure(std::span<const FigurePanel> panels, PanelArrangement arrang
 
   int cursor = style.margin;
   for (const FigurePanel& panel : panels) {
-    const int slotWidth = std::max(panel.image.width(), panel.caption.empty() ? 0 : textWidth(panel.caption, style.captionScale));
-    const int x = row ? cursor + (slotWidth - panel.image.width()) / 2 : style.margin + (across - panel.image.width()) / 2;
+    const int slotWidth =
+        std::max(panel.image.width(), panel.caption.empty() ? 0 : textWidth(panel.caption, style.captionScale));
+    const int x =
+        row ? cursor + (slotWidth - panel.image.width()) / 2 : style.margin + (across - panel.image.width()) / 2;
     const int y = row ? style.margin : cursor;
     figure.blit(panel.image, x, y);
     drawFrame(figure, x, y, panel.image.width(), panel.image.height(), style.frame);

@@ -17,11 +17,11 @@ struct FigurePanel {
 enum class PanelArrangement { Row, Column };
 
 struct FigureStyle {
-  int margin = 12;                          ///< pixels around the figure
-  int gap = 16;                             ///< pixels between panels
-  int captionScale = 2;                     ///< font pixel size
+  int margin = 12;       ///< pixels around the figure
+  int gap = 16;          ///< pixels between panels
+  int captionScale = 2;  ///< font pixel size
   Color background = colors::kWhite;
-  Color frame{110, 110, 110, 255};          ///< 1 px line around each panel (the map border)
+  Color frame{110, 110, 110, 255};  ///< 1 px line around each panel (the map border)
   Color text{30, 30, 30, 255};
 };
 

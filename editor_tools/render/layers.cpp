@@ -7,8 +7,8 @@ namespace sgrl::tools {
 
 Color distanceColor(double distance, double maxDistance) {
   const double fraction = maxDistance > 0.0 ? std::clamp(distance / maxDistance, 0.0, 1.0) : 1.0;
-  const auto grey = static_cast<std::uint8_t>(
-      std::lround(palette::kDistanceMinGrey + (255 - palette::kDistanceMinGrey) * fraction));
+  const auto grey =
+      static_cast<std::uint8_t>(std::lround(palette::kDistanceMinGrey + (255 - palette::kDistanceMinGrey) * fraction));
   return {grey, grey, grey, 255};
 }
 

@@ -20,14 +20,14 @@ namespace sgrl::tools {
 namespace palette {
 inline constexpr Color kBlocked{0, 0, 0, 255};
 inline constexpr Color kFree{255, 255, 255, 255};
-inline constexpr Color kAlert{255, 236, 139, 255};         // light yellow
-inline constexpr Color kSubgoal{135, 206, 250, 255};       // light sky blue
-inline constexpr Color kEdge{220, 30, 30, 255};            // red
-inline constexpr Color kPath{30, 90, 230, 255};            // blue
-inline constexpr Color kTrajectory{0, 0, 0, 255};          // black
-inline constexpr Color kStart{20, 160, 60, 255};           // green start marker
-inline constexpr Color kFinish{200, 20, 20, 255};          // red finish line
-inline constexpr Color kCellLine{128, 128, 128, 90};       // faint cell borders
+inline constexpr Color kAlert{255, 236, 139, 255};    // light yellow
+inline constexpr Color kSubgoal{135, 206, 250, 255};  // light sky blue
+inline constexpr Color kEdge{220, 30, 30, 255};       // red
+inline constexpr Color kPath{30, 90, 230, 255};       // blue
+inline constexpr Color kTrajectory{0, 0, 0, 255};     // black
+inline constexpr Color kStart{20, 160, 60, 255};      // green start marker
+inline constexpr Color kFinish{200, 20, 20, 255};     // red finish line
+inline constexpr Color kCellLine{128, 128, 128, 90};  // faint cell borders
 /// Darkest grey of a free cell in the distance layer, so that the cells next to
 /// obstacles stay distinguishable from the (black) obstacles themselves.
 inline constexpr int kDistanceMinGrey = 40;

@@ -25,10 +25,11 @@ Result<std::string> encodePng(const Image& image) {
   if (image.width() > std::numeric_limits<int>::max() / 4)
     return Error{"image too wide for PNG encoding: " + std::to_string(image.width()) + " px"};
   std::string bytes;
-  const int ok = stbi_write_png_to_func(appendBytes, &bytes, image.width(), image.height(), 4,
-                                        image.pixels().data(), image.width() * 4);
-  if (ok == 0) return Error{"PNG encoding failed for a " + std::to_string(image.width()) + " x " +
-                            std::to_string(image.height()) + " px image"};
+  const int ok = stbi_write_png_to_func(appendBytes, &bytes, image.width(), image.height(), 4, image.pixels().data(),
+                                        image.width() * 4);
+  if (ok == 0)
+    return Error{"PNG encoding failed for a " + std::to_string(image.width()) + " x " + std::to_string(image.height()) +
+                 " px image"};
   return bytes;
 }
 
@@ -48,8 +49,9 @@ Result<Image> readPng(const std::string& path) {
   Image image(width, height);
   for (int py = 0; py < height; ++py)
     for (int px = 0; px < width; ++px) {
-      const stbi_uc* p = data.get() + (static_cast<std::size_t>(py) * static_cast<std::size_t>(width) +
-                                       static_cast<std::size_t>(px)) * 4;
+      const stbi_uc* p =
+          data.get() +
+          (static_cast<std::size_t>(py) * static_cast<std::size_t>(width) + static_cast<std::size_t>(px)) * 4;
       image.setPixel(px, py, Color{p[0], p[1], p[2], p[3]});
     }
   return image;

@@ -11,7 +11,9 @@ namespace sgrl::tools {
 namespace {
 
 // stb_easy_font takes mutable strings; it does not modify them.
-std::vector<char> mutableCopy(const std::string& text) { return std::vector<char>(text.c_str(), text.c_str() + text.size() + 1); }
+std::vector<char> mutableCopy(const std::string& text) {
+  return std::vector<char>(text.c_str(), text.c_str() + text.size() + 1);
+}
 
 struct FontVertex {
   float x, y, z;

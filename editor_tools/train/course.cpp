@@ -99,8 +99,7 @@ Result<CourseRun> Course::run(const Policy& sa, const Policy* oa, bool recordTra
       run.collided = true;
       break;
     }
-    if (segmentsIntersect({step.from.x, step.from.y}, {step.to.x, step.to.y}, settings_.finishA,
-                          settings_.finishB)) {
+    if (segmentsIntersect({step.from.x, step.from.y}, {step.to.x, step.to.y}, settings_.finishA, settings_.finishB)) {
       run.crossed = true;
       break;
     }

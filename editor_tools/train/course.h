@@ -35,13 +35,13 @@
 namespace sgrl::tools {
 
 struct CourseSettings {
-  Cell start{29, 47};           ///< north-east office, top-left corner (grid cells, row 0 at the bottom)
-  Cell goal{45, 3};             ///< south-east lower lab, beyond the finish line
-  Vec2 finishA{44.0, 1.0};      ///< finish line across the lower lab (x = 44), world units
+  Cell start{29, 47};       ///< north-east office, top-left corner (grid cells, row 0 at the bottom)
+  Cell goal{45, 3};         ///< south-east lower lab, beyond the finish line
+  Vec2 finishA{44.0, 1.0};  ///< finish line across the lower lab (x = 44), world units
   Vec2 finishB{44.0, 11.0};
-  double boxSide = 2.0;         ///< side of the dropped boxes, world units
-  double minSegment = 8.0;      ///< segments at least this long get a box, world units
-  double timeFactor = 3.0;      ///< time limit = timeFactor x plan length / forward speed
+  double boxSide = 2.0;     ///< side of the dropped boxes, world units
+  double minSegment = 8.0;  ///< segments at least this long get a box, world units
+  double timeFactor = 3.0;  ///< time limit = timeFactor x plan length / forward speed
   AlertSettings alert;
   RobotSettings robot;
   SensorSettings sensors;
@@ -56,11 +56,11 @@ std::vector<Vec2> boxCentres(const std::vector<Vec2>& waypoints, double minSegme
 bool segmentsIntersect(Vec2 p0, Vec2 p1, Vec2 q0, Vec2 q1);
 
 struct CourseRun {
-  bool success = false;      ///< crossed the finish line, no collision, in time
+  bool success = false;  ///< crossed the finish line, no collision, in time
   bool crossed = false;
   bool collided = false;
   bool timedOut = false;
-  double seconds = 0.0;      ///< simulated time of the run
+  double seconds = 0.0;  ///< simulated time of the run
   std::size_t decisions = 0;
   std::size_t actionChanges = 0;
   std::size_t oaDecisions = 0;

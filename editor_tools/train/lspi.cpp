@@ -32,7 +32,8 @@ std::vector<int> uniformRandomActions(const SampleSet& samples, std::uint64_t se
 
 Result<LspiResult> runLspi(const SampleSet& samples, const LspiSettings& settings) {
   if (!(settings.gamma >= 0.0 && settings.gamma < 1.0)) return Error{"LSPI gamma must be in [0, 1)"};
-  if (!(settings.ridge >= 0.0) || !std::isfinite(settings.ridge)) return Error{"LSPI ridge lambda must be finite and >= 0"};
+  if (!(settings.ridge >= 0.0) || !std::isfinite(settings.ridge))
+    return Error{"LSPI ridge lambda must be finite and >= 0"};
   if (!(settings.epsilon > 0.0)) return Error{"LSPI epsilon must be > 0"};
   if (settings.maxIterations < 1) return Error{"LSPI max_iterations must be >= 1"};
   if (samples.size() == 0) return Error{"LSPI needs at least one sample"};
@@ -50,8 +51,8 @@ Result<LspiResult> runLspi(const SampleSet& samples, const LspiSettings& setting
   LspiResult result;
   std::vector<int> previousNext;
   for (int iteration = 1; iteration <= settings.maxIterations; ++iteration) {
-    const bool randomFirst = iteration == 1 && settings.initialWeights.empty() &&
-                             settings.initialPolicy == InitialPolicy::UniformRandom;
+    const bool randomFirst =
+        iteration == 1 && settings.initialWeights.empty() && settings.initialPolicy == InitialPolicy::UniformRandom;
     const std::vector<int> next = randomFirst ? uniformRandomActions(samples, settings.initialPolicySeed)
                                               : greedyNextActions(samples, std::span<const double>(w.data(), n));
     LspiIteration info;

@@ -44,15 +44,15 @@ enum class InitialPolicy {
   FirstAction,    ///< action 0 for every next state (the tie rule at w = 0)
   UniformRandom,  ///< a uniform random action per sample, drawn from initialPolicySeed
 };
-const char* initialPolicyName(InitialPolicy policy);          ///< "first" or "random"
+const char* initialPolicyName(InitialPolicy policy);  ///< "first" or "random"
 /// Inverse of initialPolicyName; an unknown name fails with a message listing the accepted ones.
 Result<InitialPolicy> parseInitialPolicy(const std::string& name);
 
 struct LspiSettings {
-  double gamma = 0.9;               ///< discount factor, in [0, 1)
-  double ridge = 0.0;               ///< lambda >= 0; see navigationRidge()
-  double epsilon = 1e-4;            ///< stop when ||w - w'||_2 < epsilon; > 0
-  int maxIterations = 20;           ///< >= 1
+  double gamma = 0.9;                  ///< discount factor, in [0, 1)
+  double ridge = 0.0;                  ///< lambda >= 0; see navigationRidge()
+  double epsilon = 1e-4;               ///< stop when ||w - w'||_2 < epsilon; > 0
+  int maxIterations = 20;              ///< >= 1
   std::vector<double> initialWeights;  ///< empty: zeros; else K*k weights (block layout)
   /// Used only when initialWeights is empty (with initial weights, their greedy policy
   /// is the first one).
@@ -64,16 +64,16 @@ struct LspiSettings {
 };
 
 struct LspiIteration {
-  double weightChange = 0.0;        ///< ||w' - w||_2 of this iteration
-  std::size_t policyChanges = 0;    ///< samples whose greedy next action differs from the previous iteration
-  std::size_t productRows = 0;      ///< samples multiplied in this iteration's group products
+  double weightChange = 0.0;      ///< ||w' - w||_2 of this iteration
+  std::size_t policyChanges = 0;  ///< samples whose greedy next action differs from the previous iteration
+  std::size_t productRows = 0;    ///< samples multiplied in this iteration's group products
 };
 
 struct LspiResult {
-  std::vector<double> weights;      ///< K*k, block layout (sgrl/basis.h)
-  int iterations = 0;               ///< LSTDQ solves performed
-  double finalWeightChange = 0.0;   ///< change of the last iteration
-  bool converged = false;           ///< finalWeightChange < epsilon
+  std::vector<double> weights;     ///< K*k, block layout (sgrl/basis.h)
+  int iterations = 0;              ///< LSTDQ solves performed
+  double finalWeightChange = 0.0;  ///< change of the last iteration
+  bool converged = false;          ///< finalWeightChange < epsilon
   std::vector<LspiIteration> history;
 };
 

@@ -38,8 +38,8 @@ Status SampleSet::add(std::span<const double> stateFeatures, int action, double 
                       std::span<const double> nextFeatures, bool terminal) {
   if (k_ == 0) return Error{"sample set has no features: construct it with SampleSet(k, actionCount)"};
   if (stateFeatures.size() != k_ || (!terminal && nextFeatures.size() != k_)) {
-    return Error{"sample needs " + std::to_string(k_) + " state features (got " +
-                 std::to_string(stateFeatures.size()) + " and " + std::to_string(nextFeatures.size()) + ")"};
+    return Error{"sample needs " + std::to_string(k_) + " state features (got " + std::to_string(stateFeatures.size()) +
+                 " and " + std::to_string(nextFeatures.size()) + ")"};
   }
   if (action < 0 || action >= actionCount_) {
     return Error{"sample action " + std::to_string(action) + " is outside [0, " + std::to_string(actionCount_) + ")"};
@@ -241,8 +241,8 @@ Result<Eigen::VectorXd> LstdqSolver::solve(std::span<const int> nextActions) {
   }
   for (std::size_t i = 0; i < nextActions.size(); ++i) {
     if (!samples_.terminal(i) && (nextActions[i] < 0 || nextActions[i] >= actions_)) {
-      return Error{"LSTDQ next action of sample " + std::to_string(i) + " is outside [0, " +
-                   std::to_string(actions_) + ")"};
+      return Error{"LSTDQ next action of sample " + std::to_string(i) + " is outside [0, " + std::to_string(actions_) +
+                   ")"};
     }
   }
   const Eigen::MatrixXd A = matrixA(nextActions);
@@ -257,8 +257,8 @@ Result<Eigen::VectorXd> LstdqSolver::solve(std::span<const int> nextActions) {
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
   qr.setThreshold(kSingularity);
   if (qr.rank() < A.rows()) {
-    return Error{"LSTDQ matrix A is singular (rank " + std::to_string(qr.rank()) + " of " +
-                 std::to_string(A.rows()) + "): sample every action, remove duplicated or unused "
+    return Error{"LSTDQ matrix A is singular (rank " + std::to_string(qr.rank()) + " of " + std::to_string(A.rows()) +
+                 "): sample every action, remove duplicated or unused "
                  "features, or raise the ridge lambda (navigation default 1.7e-3 x samples)"};
   }
   w = qr.solve(b_);

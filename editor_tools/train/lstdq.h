@@ -54,14 +54,14 @@ class SampleSet {
   void reserve(std::size_t sampleCount);
   /// Adds one transition from its state features (each of length k). action in [0, K),
   /// reward finite. nextFeatures is ignored (stored as zeros) when terminal.
-  Status add(std::span<const double> stateFeatures, int action, double reward,
-             std::span<const double> nextFeatures, bool terminal);
+  Status add(std::span<const double> stateFeatures, int action, double reward, std::span<const double> nextFeatures,
+             bool terminal);
   /// Adds one transition from raw states, evaluating basis (k must equal
   /// basis.stateFeatureCount()). The previous actions feed the basis' previous-action
   /// features (std::nullopt: none); for the OA basis, the previous action of s' is a.
   Status addRaw(const Basis& basis, std::span<const double> state, std::optional<Action> statePreviousAction,
-                int action, double reward, std::span<const double> nextState,
-                std::optional<Action> nextPreviousAction, bool terminal);
+                int action, double reward, std::span<const double> nextState, std::optional<Action> nextPreviousAction,
+                bool terminal);
 
   std::size_t size() const { return actions_.size(); }
   std::size_t stateFeatureCount() const { return k_; }
@@ -77,8 +77,8 @@ class SampleSet {
  private:
   std::size_t k_ = 0;
   int actionCount_ = 0;
-  std::vector<float> state_;   // N x k, row-major
-  std::vector<float> next_;    // N x k, row-major
+  std::vector<float> state_;  // N x k, row-major
+  std::vector<float> next_;   // N x k, row-major
   std::vector<int> actions_;
   std::vector<double> rewards_;
   std::vector<std::uint8_t> terminal_;

@@ -27,7 +27,8 @@ class Reader {
   Error failFile(const std::string& what) const { return Error{"policy file '" + source_ + "': " + what}; }
 
   // Returns nullptr (and sets error) when the field is missing.
-  const json* member(const json& object, const std::string& key, const std::string& path, std::optional<Error>& error) const {
+  const json* member(const json& object, const std::string& key, const std::string& path,
+                     std::optional<Error>& error) const {
     const auto it = object.find(key);
     if (it == object.end()) {
       error = fail(path, "is missing");
@@ -64,6 +65,8 @@ class Reader {
 };
 
 // lhs = value of the Result expr, or return its error.
+// The arguments are declarators and names, which cannot be parenthesised.
+// NOLINTBEGIN(bugprone-macro-parentheses)
 #define POLICY_JSON_CONCAT_(a, b) a##b
 #define POLICY_JSON_CONCAT(a, b) POLICY_JSON_CONCAT_(a, b)
 #define POLICY_JSON_TRY_(lhs, expr, tmp) \
@@ -73,10 +76,11 @@ class Reader {
 #define POLICY_JSON_TRY(lhs, expr) POLICY_JSON_TRY_(lhs, expr, POLICY_JSON_CONCAT(tryResult, __LINE__))
 
 // var = pointer to object[key], or return a "missing field" error.
-#define POLICY_JSON_MEMBER(var, object, key, path)                     \
-  std::optional<Error> var##_error;                              \
+#define POLICY_JSON_MEMBER(var, object, key, path)                 \
+  std::optional<Error> var##_error;                                \
   const json* var = reader.member(object, key, path, var##_error); \
   if (!var) return *var##_error
+// NOLINTEND(bugprone-macro-parentheses)
 
 Result<BasisSpec> readBasis(const Reader& reader, const json& basis) {
   if (!basis.is_object()) return reader.fail("basis", "must be an object");
@@ -234,9 +238,11 @@ Result<PolicyFile> policyFromJson(const json& document, const std::string& sourc
   for (const auto& [key, value] : document.items()) {
     static const char* const known[] = {"format", "version", "mdp", "basis", "actions", "weights", "training"};
     const std::string& field = key;  // a structured binding: clang 14 cannot capture it
-    if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return field == k; }) == std::end(known)) {
-      return reader.fail(key, "is not part of the sgrl-policy format (fields: format, version, mdp, basis, actions, "
-                              "weights, training)");
+    if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return field == k; }) ==
+        std::end(known)) {
+      return reader.fail(key,
+                         "is not part of the sgrl-policy format (fields: format, version, mdp, basis, actions, "
+                         "weights, training)");
     }
   }
   POLICY_JSON_MEMBER(format, document, "format", "format");
@@ -267,8 +273,8 @@ Result<PolicyFile> policyFromJson(const json& document, const std::string& sourc
   const auto stateFeatures = basisField->find("state_features");
   if (stateFeatures != basisField->end() &&
       (!stateFeatures->is_number_unsigned() || stateFeatures->get<std::uint64_t>() != k)) {
-    return reader.fail("basis.state_features", "must be " + std::to_string(k) + " for this basis, got " +
-                                                   stateFeatures->dump());
+    return reader.fail("basis.state_features",
+                       "must be " + std::to_string(k) + " for this basis, got " + stateFeatures->dump());
   }
 
   POLICY_JSON_MEMBER(actions, document, "actions", "actions");
@@ -285,8 +291,7 @@ Result<PolicyFile> policyFromJson(const json& document, const std::string& sourc
   }
   POLICY_JSON_MEMBER(weightsField, document, "weights", "weights");
   if (!weightsField->is_array() || weightsField->size() != actions->size()) {
-    return reader.fail("weights", "must be an array of " + std::to_string(actions->size()) +
-                                      " arrays, one per action");
+    return reader.fail("weights", "must be an array of " + std::to_string(actions->size()) + " arrays, one per action");
   }
   std::vector<double> weights;
   weights.reserve(k * actions->size());

@@ -43,17 +43,17 @@ inline constexpr const char* kPolicyFormat = "sgrl-policy";
 
 /// How a policy was trained (the "training" object).
 struct TrainingInfo {
-  std::uint64_t seed = 0;          ///< sampling seed
-  std::size_t samples = 0;         ///< number of transitions
-  int iterations = 0;              ///< LSPI iterations performed
-  int maxIterations = 0;           ///< LSPI iteration limit
-  bool converged = false;          ///< final weight change below epsilon
-  double finalWeightChange = 0.0;  ///< ||w - w'|| of the last iteration
-  double lambda = 0.0;             ///< ridge
-  double gamma = 0.0;              ///< discount
-  double epsilon = 0.0;            ///< stopping threshold
-  std::string reward;              ///< reward description, e.g. "concise+penalty"
-  std::string map;                 ///< training map description
+  std::uint64_t seed = 0;                             ///< sampling seed
+  std::size_t samples = 0;                            ///< number of transitions
+  int iterations = 0;                                 ///< LSPI iterations performed
+  int maxIterations = 0;                              ///< LSPI iteration limit
+  bool converged = false;                             ///< final weight change below epsilon
+  double finalWeightChange = 0.0;                     ///< ||w - w'|| of the last iteration
+  double lambda = 0.0;                                ///< ridge
+  double gamma = 0.0;                                 ///< discount
+  double epsilon = 0.0;                               ///< stopping threshold
+  std::string reward;                                 ///< reward description, e.g. "concise+penalty"
+  std::string map;                                    ///< training map description
   nlohmann::json details = nlohmann::json::object();  ///< further fields, written as they are
 };
 

@@ -12,8 +12,8 @@
 namespace sgrl::tools {
 
 struct RandomMapSettings {
-  int width = 50;            ///< cells, 1..4096
-  int height = 50;           ///< cells, 1..4096
+  int width = 50;               ///< cells, 1..4096
+  int height = 50;              ///< cells, 1..4096
   double obstacleRatio = 0.05;  ///< blocked cells / all cells, in [0, 1)
 };
 

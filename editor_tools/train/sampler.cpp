@@ -262,8 +262,8 @@ Result<SampleSet> toSampleSet(const Basis& basis, const std::vector<OaTransition
   SampleSet set(basis.stateFeatureCount(), kActionCount);
   set.reserve(transitions.size());
   for (const OaTransition& t : transitions) {
-    if (Status s = set.addRaw(basis, t.state, t.previousAction, actionIndex(t.action), t.reward, t.next, t.action,
-                              t.terminal);
+    if (Status s =
+            set.addRaw(basis, t.state, t.previousAction, actionIndex(t.action), t.reward, t.next, t.action, t.terminal);
         !s)
       return Error{s.message()};
   }
@@ -277,8 +277,8 @@ Result<SampleSet> toSampleSet(const Basis& basis, const std::vector<SaTransition
   for (const SaTransition& t : transitions) {
     const double state[] = {t.distance, t.angle};
     const double next[] = {t.nextDistance, t.nextAngle};
-    if (Status s = set.addRaw(basis, state, std::nullopt, actionIndex(t.action), t.reward, next, std::nullopt,
-                              t.terminal);
+    if (Status s =
+            set.addRaw(basis, state, std::nullopt, actionIndex(t.action), t.reward, next, std::nullopt, t.terminal);
         !s)
       return Error{s.message()};
   }

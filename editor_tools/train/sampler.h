@@ -47,7 +47,7 @@ struct SamplingSettings {
   int decisionsPerAction = 2;       ///< decisions one random action is held, >= 1
   double minSubgoalDistance = 2.0;  ///< SA subgoal distance range, world units, 0 < min <= max
   double maxSubgoalDistance = 10.0;
-  int maxEpisodeDecisions = 500;    ///< restart (non-terminal) after this many decisions, >= 1
+  int maxEpisodeDecisions = 500;  ///< restart (non-terminal) after this many decisions, >= 1
   RobotSettings robot;
   SensorSettings sensors;
   SaSettings sa;
@@ -62,31 +62,31 @@ struct SamplingSettings {
 enum class EpisodeEnd : std::uint8_t { None, Collision, LeftMap, SubgoalReached, TimeLimit };
 
 struct OaTransition {
-  SensorReadings state{};      ///< S1..S6 of s, world units
+  SensorReadings state{};                   ///< S1..S6 of s, world units
   Action previousAction = Action::Forward;  ///< action before s (drawn at an episode start)
   Action action = Action::Forward;          ///< a
   double reward = 0.0;
-  SensorReadings next{};       ///< S1..S6 of s' (its previous action is `action`)
-  bool terminal = false;       ///< collision or left the map
+  SensorReadings next{};  ///< S1..S6 of s' (its previous action is `action`)
+  bool terminal = false;  ///< collision or left the map
   EpisodeEnd end = EpisodeEnd::None;
-  std::uint32_t episode = 0;   ///< 0-based episode number
-  RobotPose from;              ///< pose of s
-  RobotPose to;                ///< pose of s' (where the motion stopped on a collision)
+  std::uint32_t episode = 0;  ///< 0-based episode number
+  RobotPose from;             ///< pose of s
+  RobotPose to;               ///< pose of s' (where the motion stopped on a collision)
 };
 
 struct SaTransition {
-  double distance = 0.0;       ///< d_g of s, world units
-  double angle = 0.0;          ///< a_g of s, radians, positive = subgoal on the left
+  double distance = 0.0;  ///< d_g of s, world units
+  double angle = 0.0;     ///< a_g of s, radians, positive = subgoal on the left
   Action action = Action::Forward;
   double reward = 0.0;
-  double nextDistance = 0.0;   ///< d_g of s' (to the same subgoal)
+  double nextDistance = 0.0;  ///< d_g of s' (to the same subgoal)
   double nextAngle = 0.0;
-  bool terminal = false;       ///< collision, left the map, or subgoal reached
+  bool terminal = false;  ///< collision, left the map, or subgoal reached
   EpisodeEnd end = EpisodeEnd::None;
   std::uint32_t episode = 0;
-  RobotPose from;              ///< pose of s
-  RobotPose to;                ///< pose of s'
-  Vec2 subgoal;                ///< the subgoal of s and s'
+  RobotPose from;  ///< pose of s
+  RobotPose to;    ///< pose of s'
+  Vec2 subgoal;    ///< the subgoal of s and s'
 };
 
 struct SamplingStats {

@@ -66,8 +66,7 @@ Result<StudyResult> runStudy(const Course& course, const StudySettings& settings
       out.iterations = trained->lspi.iterations;
       out.converged = trained->lspi.converged;
       out.finalWeightChange = trained->lspi.finalWeightChange;
-      out.trainingSeconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - trainingStart).count();
+      out.trainingSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - trainingStart).count();
       Result<CourseRun> run = course.run(*sa, &trained->policy);
       if (!run) {
         errors[i] = run.message();

@@ -31,12 +31,12 @@
 namespace sgrl::tools {
 
 struct StudySettings {
-  int trainings = 100;                 ///< N >= 1; seeds 0..N-1
-  TrainingMapChoice oaMap;             ///< training map of the OA policies
-  TrainingSettings oaTraining;         ///< mdp must be ObstacleAvoiding
-  int jobs = 1;                        ///< worker threads, >= 1
-  double lowSwitchingThreshold = 0.30; ///< "low" switching frequency: below this
-  std::uint64_t saSeed = 0;            ///< seed of the fixed SA policy
+  int trainings = 100;                  ///< N >= 1; seeds 0..N-1
+  TrainingMapChoice oaMap;              ///< training map of the OA policies
+  TrainingSettings oaTraining;          ///< mdp must be ObstacleAvoiding
+  int jobs = 1;                         ///< worker threads, >= 1
+  double lowSwitchingThreshold = 0.30;  ///< "low" switching frequency: below this
+  std::uint64_t saSeed = 0;             ///< seed of the fixed SA policy
 };
 
 struct StudyTraining {
@@ -44,8 +44,8 @@ struct StudyTraining {
   int iterations = 0;
   bool converged = false;
   double finalWeightChange = 0.0;
-  double trainingSeconds = 0.0;   ///< sampling + LSPI
-  CourseRun run;                  ///< without trajectory
+  double trainingSeconds = 0.0;  ///< sampling + LSPI
+  CourseRun run;                 ///< without trajectory
 };
 
 struct StudyResult {
@@ -53,7 +53,7 @@ struct StudyResult {
   double successRatio = 0.0;
   double lowSwitchingRatio = 0.0;
   double meanIterations = 0.0;
-  double seconds = 0.0;           ///< wall time of the whole study
+  double seconds = 0.0;  ///< wall time of the whole study
   bool saOnlySuccess = false;
   CourseRun saOnly;
   std::vector<StudyTraining> details;  ///< by seed

@@ -32,9 +32,9 @@ enum class TrainingMapKind { Office, Random, File };
 /// Which map samples are collected on.
 struct TrainingMapChoice {
   TrainingMapKind kind = TrainingMapKind::Random;
-  std::string path;           ///< Office: the office map file; File: the map file
-  RandomMapSettings random;   ///< Random: 50 x 50, 5 %
-  int randomMapCount = 1;     ///< Random: maps per training (episodes cycle through them), >= 1
+  std::string path;          ///< Office: the office map file; File: the map file
+  RandomMapSettings random;  ///< Random: 50 x 50, 5 %
+  int randomMapCount = 1;    ///< Random: maps per training (episodes cycle through them), >= 1
   /// "office", "random" or the file path (written into policy files).
   std::string describe() const;
 };
@@ -51,22 +51,20 @@ Result<std::vector<Grid>> makeTrainingMaps(const TrainingMapChoice& choice, std:
 
 struct TrainingSettings {
   MdpKind mdp = MdpKind::ObstacleAvoiding;
-  SamplingSettings sampling;         ///< includes the SA and OA MDP settings
-  double gamma = 0.9;                ///< in [0, 1)
-  double epsilon = 1e-4;             ///< > 0
-  int maxIterations = 20;            ///< >= 1
-  double ridgePerSample = 1.7e-3;    ///< lambda = this x N (conventions 8.3) unless ridge is set
-  std::optional<double> ridge;       ///< absolute lambda, >= 0
-  std::string variant = "default";   ///< "default" or "paper" (policy file only)
+  SamplingSettings sampling;        ///< includes the SA and OA MDP settings
+  double gamma = 0.9;               ///< in [0, 1)
+  double epsilon = 1e-4;            ///< > 0
+  int maxIterations = 20;           ///< >= 1
+  double ridgePerSample = 1.7e-3;   ///< lambda = this x N (conventions 8.3) unless ridge is set
+  std::optional<double> ridge;      ///< absolute lambda, >= 0
+  std::string variant = "default";  ///< "default" or "paper" (policy file only)
   /// pi_0 of LSPI; UniformRandom draws from deriveSeed(seed, 3)
   InitialPolicy initialPolicy = InitialPolicy::FirstAction;
-  double lambda(std::size_t samples) const {
-    return ridge ? *ridge : ridgePerSample * static_cast<double>(samples);
-  }
+  double lambda(std::size_t samples) const { return ridge ? *ridge : ridgePerSample * static_cast<double>(samples); }
 };
 
 struct TrainingProgress {
-  SamplingProgress sampling;                                        ///< (done, total)
+  SamplingProgress sampling;                                          ///< (done, total)
   std::function<void(int iteration, double weightChange)> iteration;  ///< live, after each LSPI iteration
 };
 
@@ -74,9 +72,9 @@ struct TrainingOutcome {
   Policy policy;
   LspiResult lspi;
   SamplingStats sampling;
-  TrainingInfo info;              ///< the policy file's "training" object
-  double samplingSeconds = 0.0;   ///< wall time of sample collection
-  double lspiSeconds = 0.0;       ///< wall time of feature evaluation + LSPI
+  TrainingInfo info;             ///< the policy file's "training" object
+  double samplingSeconds = 0.0;  ///< wall time of sample collection
+  double lspiSeconds = 0.0;      ///< wall time of feature evaluation + LSPI
 };
 
 /// Reward name of an OA setting: "concise", "comparative", "+penalty" appended.

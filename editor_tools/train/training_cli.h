@@ -15,8 +15,9 @@ inline void addTrainingOptions(CLI::App& sub, TrainingOptions& o, bool withMdp) 
   sub.add_option("--reward", o.reward, "OA reward: concise or comparative (paper Table 2)")->capture_default_str();
   sub.add_flag("--penalty", o.penalty, "Add the action-change penalty to the OA reward");
   sub.add_option("--penalty-size", o.penaltySize, "Size of the action-change penalty (default 0.1; paper variant 0.2)");
-  sub.add_option("--variant", o.variant,
-                 "OA state: default (previous-action features, conventions 7.5) or paper (6 readings only, penalty 0.2)")
+  sub.add_option(
+         "--variant", o.variant,
+         "OA state: default (previous-action features, conventions 7.5) or paper (6 readings only, penalty 0.2)")
       ->capture_default_str();
   sub.add_option("--samples", o.samples, "Transitions to collect")->capture_default_str();
   sub.add_option("--lambda", o.lambda, "LSTDQ ridge (default 1.7e-3 x samples)");
@@ -29,7 +30,8 @@ inline void addTrainingOptions(CLI::App& sub, TrainingOptions& o, bool withMdp) 
       ->capture_default_str();
   sub.add_option("--decisions-per-action", o.decisionsPerAction, "Decisions a random sampling action is held")
       ->capture_default_str();
-  sub.add_option("--random-maps", o.randomMaps, "With --map random: random maps per training, episodes cycle through them")
+  sub.add_option("--random-maps", o.randomMaps,
+                 "With --map random: random maps per training, episodes cycle through them")
       ->capture_default_str();
   sub.add_option("--office", o.office, "The office map file (default: the bundled samples/office/office.tmj)");
 }

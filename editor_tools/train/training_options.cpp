@@ -44,8 +44,7 @@ Result<ResolvedTraining> resolveTrainingOptions(const TrainingOptions& options) 
   s.gamma = options.gamma;
   if (!(options.epsilon > 0.0) || !std::isfinite(options.epsilon)) return Error{"--epsilon must be > 0"};
   s.epsilon = options.epsilon;
-  if (options.maxIterations < 1 || options.maxIterations > 1000)
-    return Error{"--max-iterations must be 1 to 1000"};
+  if (options.maxIterations < 1 || options.maxIterations > 1000) return Error{"--max-iterations must be 1 to 1000"};
   s.maxIterations = options.maxIterations;
   const Result<InitialPolicy> initialPolicy = parseInitialPolicy(options.initialPolicy);
   if (!initialPolicy)

@@ -13,21 +13,21 @@
 namespace sgrl::tools {
 
 struct TrainingOptions {
-  std::string mdp = "oa";            ///< "sa" | "oa"
-  std::string map = "random";        ///< "office" | "random" | a map file
-  std::string reward = "concise";    ///< "concise" | "comparative" (OA)
-  bool penalty = false;              ///< add the action-change penalty (OA)
-  std::optional<double> penaltySize; ///< default: 0.1 (variant default) / 0.2 (paper)
-  std::string variant = "default";   ///< "default" (previous-action features) | "paper"
+  std::string mdp = "oa";             ///< "sa" | "oa"
+  std::string map = "random";         ///< "office" | "random" | a map file
+  std::string reward = "concise";     ///< "concise" | "comparative" (OA)
+  bool penalty = false;               ///< add the action-change penalty (OA)
+  std::optional<double> penaltySize;  ///< default: 0.1 (variant default) / 0.2 (paper)
+  std::string variant = "default";    ///< "default" (previous-action features) | "paper"
   std::size_t samples = 60000;
-  std::optional<double> lambda;      ///< default 1.7e-3 x samples
+  std::optional<double> lambda;  ///< default 1.7e-3 x samples
   double gamma = 0.9;
   double epsilon = 1e-4;
   int maxIterations = 20;
   int decisionsPerAction = 2;
-  int randomMaps = 1;                ///< random maps per training
+  int randomMaps = 1;                   ///< random maps per training
   std::string initialPolicy = "first";  ///< LSPI pi_0: "first" (action 0) | "random" (seeded)
-  std::string office;                ///< office map path; empty = findOfficeMap()
+  std::string office;                   ///< office map path; empty = findOfficeMap()
 };
 
 struct ResolvedTraining {

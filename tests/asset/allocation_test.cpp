@@ -16,8 +16,8 @@ constexpr std::uint64_t kHuge = std::uint64_t{1} << 40;
 
 struct HugeCase {
   const char* section;
-  int arraysBefore;     // arrays before it (element sizes of the section's layout)
-  int u32sBefore;       // u32 fields before the first array
+  int arraysBefore;  // arrays before it (element sizes of the section's layout)
+  int u32sBefore;    // u32 fields before the first array
   std::size_t elementSize;
   const char* field;
 };

@@ -73,8 +73,8 @@ TEST(NavAssetBuild, RejectsAPolicyOfTheWrongKind) {
 
 TEST(NavAssetBuild, ReportsEveryStageInOrder) {
   std::vector<NavBuildStage> stages;
-  Result<NavAsset> built = NavAsset::build(makeInput(roomsGrid(20), NavGraphKind::TwoLevel),
-                                           [&](NavBuildStage s) { stages.push_back(s); });
+  Result<NavAsset> built =
+      NavAsset::build(makeInput(roomsGrid(20), NavGraphKind::TwoLevel), [&](NavBuildStage s) { stages.push_back(s); });
   ASSERT_TRUE(built.ok()) << built.message();
   EXPECT_EQ(stages, (std::vector<NavBuildStage>{NavBuildStage::DistanceMap, NavBuildStage::AlertAreas,
                                                 NavBuildStage::Graph, NavBuildStage::Done}));
@@ -183,7 +183,8 @@ TEST(Bake, ProvenanceHasTheSourceHashAndNoAbsolutePath) {
   EXPECT_EQ(hash.front(), '"');
   EXPECT_EQ(hash.back(), '"');
   for (std::size_t i = 1; i + 1 < hash.size(); ++i)
-    EXPECT_TRUE(std::isxdigit(static_cast<unsigned char>(hash[i])) && !std::isupper(static_cast<unsigned char>(hash[i])))
+    EXPECT_TRUE(std::isxdigit(static_cast<unsigned char>(hash[i])) &&
+                !std::isupper(static_cast<unsigned char>(hash[i])))
         << hash;
   EXPECT_EQ(baked->asset.bakeValue("source_name"), "\"office.tmj\"");
   const std::string absolute = std::filesystem::absolute(options.mapPath).parent_path().string();

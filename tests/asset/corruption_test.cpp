@@ -16,7 +16,9 @@ using nav::Bytes;
 
 class NavAssetCorruption : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { bytes_ = new Bytes(smallAssetBytes(NavGraphKind::Hierarchy, HierarchySearch::DistanceTable)); }
+  static void SetUpTestSuite() {
+    bytes_ = new Bytes(smallAssetBytes(NavGraphKind::Hierarchy, HierarchySearch::DistanceTable));
+  }
   static void TearDownTestSuite() {
     delete bytes_;
     bytes_ = nullptr;

@@ -30,7 +30,8 @@ NavAsset seedAsset(int side, NavGraphKind kind, HierarchySearch search, AlertSet
 
 std::vector<Seed> makeSeeds() {
   std::vector<Seed> seeds;
-  const auto add = [&](const std::string& name, const NavAsset& asset, HierarchySearch search = HierarchySearch::Automatic) {
+  const auto add = [&](const std::string& name, const NavAsset& asset,
+                       HierarchySearch search = HierarchySearch::Automatic) {
     seeds.push_back({name, asset.serialize(), asset.graphKind(), search});
   };
   add("simple-16", seedAsset(16, NavGraphKind::Simple, HierarchySearch::Automatic));

@@ -103,7 +103,8 @@ inline ::testing::AssertionResult samePath(const GridPath& a, const GridPath& b)
     return ::testing::AssertionFailure() << "status " << toString(a.status) << " vs " << toString(b.status);
   if (!(a.start == b.start) || !(a.goal == b.goal)) return ::testing::AssertionFailure() << "snapped ends differ";
   if (a.waypoints != b.waypoints)
-    return ::testing::AssertionFailure() << "waypoints differ (" << a.waypoints.size() << " vs " << b.waypoints.size() << ")";
+    return ::testing::AssertionFailure() << "waypoints differ (" << a.waypoints.size() << " vs " << b.waypoints.size()
+                                         << ")";
   if (!sameBits(a.length, b.length))
     return ::testing::AssertionFailure() << "length " << a.length << " vs " << b.length << " (not bit-identical)";
   return ::testing::AssertionSuccess();

@@ -97,8 +97,7 @@ TEST(NavAssetPolicies, LoadedPoliciesEqualThePolicyFilesAndActTheSame) {
     double readings[6];
     for (double& r : readings) r = reading(rng);
     const int prevIndex = previous(rng);  // -1: no previous action
-    const std::optional<Action> prev =
-        prevIndex < 0 ? std::nullopt : std::optional<Action>(actionFromIndex(prevIndex));
+    const std::optional<Action> prev = prevIndex < 0 ? std::nullopt : std::optional<Action>(actionFromIndex(prevIndex));
     const int a = actionIndex(oaLoaded.greedyAction(readings, prev).value());
     ASSERT_EQ(a, actionIndex(oaFile->policy.greedyAction(readings, prev).value())) << "OA state " << i;
     ASSERT_TRUE(a >= 0 && a < 3);

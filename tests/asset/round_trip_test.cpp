@@ -7,9 +7,9 @@
 #include <string>
 
 #include "import/import_map.h"
-#include "sgrl/grid_astar.h"
 #include "import/scen.h"
 #include "nav_test_support.h"
+#include "sgrl/grid_astar.h"
 #include "test_paths.h"
 
 namespace sgrl::test {
@@ -127,7 +127,8 @@ TEST_P(NavAssetRoundTrip, LoadedAssetAnswersEveryScenQueryAsBuilt) {
       EXPECT_NEAR(fromLoaded.length, fromAStar.length, 1e-9 * std::max(1.0, fromAStar.length)) << "line " << q.line;
     }
     // The waypoints are directly h-reachable in sequence: refined, a valid cell path of that length.
-    const std::optional<double> cellLength = validCellPathLength(loaded->planningGrid(), refineToCells(fromLoaded.waypoints));
+    const std::optional<double> cellLength =
+        validCellPathLength(loaded->planningGrid(), refineToCells(fromLoaded.waypoints));
     ASSERT_TRUE(cellLength.has_value()) << "line " << q.line;
     EXPECT_NEAR(*cellLength, fromLoaded.length, 1e-9 * std::max(1.0, fromLoaded.length));
   }
@@ -140,18 +141,21 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Case{"rmtst01.map", NavGraphKind::Simple, HierarchySearch::Automatic, "simple"},
         Case{"rmtst01.map", NavGraphKind::TwoLevel, HierarchySearch::Automatic, "two-level"},
-        Case{"rmtst01.map", NavGraphKind::Hierarchy, HierarchySearch::DistanceTable, "hierarchy (distance-table search)"},
+        Case{"rmtst01.map", NavGraphKind::Hierarchy, HierarchySearch::DistanceTable,
+             "hierarchy (distance-table search)"},
         Case{"rmtst01.map", NavGraphKind::Hierarchy, HierarchySearch::Hierarchy, "hierarchy (hierarchy search)"},
         Case{"rmtst01.map", NavGraphKind::Hierarchy, HierarchySearch::TwoLevel, "hierarchy (two-level search)"},
         Case{"den520d.map", NavGraphKind::Simple, HierarchySearch::Automatic, "simple"},
         Case{"den520d.map", NavGraphKind::TwoLevel, HierarchySearch::Automatic, "two-level"},
-        Case{"den520d.map", NavGraphKind::Hierarchy, HierarchySearch::DistanceTable, "hierarchy (distance-table search)"},
+        Case{"den520d.map", NavGraphKind::Hierarchy, HierarchySearch::DistanceTable,
+             "hierarchy (distance-table search)"},
         Case{"den520d.map", NavGraphKind::Hierarchy, HierarchySearch::Hierarchy, "hierarchy (hierarchy search)"},
         Case{"den520d.map", NavGraphKind::Hierarchy, HierarchySearch::TwoLevel, "hierarchy (two-level search)"},
         Case{"maze512-1-0.map", NavGraphKind::TwoLevel, HierarchySearch::Automatic, "two-level"},
         Case{"maze512-1-0.map", NavGraphKind::Hierarchy, HierarchySearch::Hierarchy, "hierarchy (hierarchy search)"},
         Case{"ost003d.map", NavGraphKind::Simple, HierarchySearch::Automatic, "simple"},
-        Case{"ost003d.map", NavGraphKind::Hierarchy, HierarchySearch::DistanceTable, "hierarchy (distance-table search)"}),
+        Case{"ost003d.map", NavGraphKind::Hierarchy, HierarchySearch::DistanceTable,
+             "hierarchy (distance-table search)"}),
     caseName);
 
 // A loaded asset is a value that outlives the bytes it came from.
@@ -172,7 +176,8 @@ TEST(NavAssetRoundTrip, LoadCopiesTheBytes) {
 // Serializing a loaded asset gives back the same bytes (nothing lost or reordered).
 TEST(NavAssetRoundTrip, ReserializingALoadedAssetGivesTheSameBytes) {
   for (NavGraphKind kind : {NavGraphKind::Simple, NavGraphKind::TwoLevel, NavGraphKind::Hierarchy})
-    for (HierarchySearch search : {HierarchySearch::DistanceTable, HierarchySearch::Hierarchy, HierarchySearch::TwoLevel}) {
+    for (HierarchySearch search :
+         {HierarchySearch::DistanceTable, HierarchySearch::Hierarchy, HierarchySearch::TwoLevel}) {
       if (kind != NavGraphKind::Hierarchy && search != HierarchySearch::DistanceTable) continue;
       const std::vector<std::uint8_t> bytes = smallAssetBytes(kind, search, 32);
       Result<NavAsset> loaded = loadBytes(bytes);

@@ -148,7 +148,8 @@ TEST_F(NavAssetStructure, TheLayoutWalkMatchesTheFiles) {
   const TwoLevelLayout t = twoLevelLayout(b);
   EXPECT_EQ(t.second.element(t.second.count), sectionOf(b, "TLSG").offset + sectionOf(b, "TLSG").size);
   const SimpleLayout s = simpleLayout(*simple_);
-  EXPECT_EQ(s.neighbours.element(s.neighbours.count), sectionOf(*simple_, "SSGR").offset + sectionOf(*simple_, "SSGR").size);
+  EXPECT_EQ(s.neighbours.element(s.neighbours.count),
+            sectionOf(*simple_, "SSGR").offset + sectionOf(*simple_, "SSGR").size);
   EXPECT_GE(s.neighbours.count, 4u);
   const HierarchyLayout ch = hierarchyLayout(*contraction_);
   EXPECT_EQ(nav::getU32(*contraction_, ch.search), 1u);  // contraction hierarchy
@@ -252,7 +253,8 @@ TEST_F(NavAssetStructure, ADistanceThatClaimsMoreClearanceThanTheMapHas) {
   while (b[g.cells.element(free)] != 0) ++free;
   ASSERT_LT(nav::getU32(b, squared.element(free)), 200u);
   nav::putU32(b, squared.element(free), 200);
-  EXPECT_TRUE(rejects(resealed(b), {"section DIST", "field 'squared_distances'", "free cell", "exact squared distance"}));
+  EXPECT_TRUE(
+      rejects(resealed(b), {"section DIST", "field 'squared_distances'", "free cell", "exact squared distance"}));
 }
 
 TEST_F(NavAssetStructure, APlanningCellThatDisagreesWithTheThreshold) {
@@ -302,8 +304,11 @@ TEST_F(NavAssetStructure, ADistanceTableFirstSlotThatDoesNotLeadCloser) {
   const HierarchyLayout h = hierarchyLayout(b);
   const std::size_t nodes = static_cast<std::size_t>(h.subgoalOfNode.count);
   std::vector<std::uint32_t> nodeOf(static_cast<std::size_t>(nav::getU32(b, t.count)), kNone);
-  for (std::size_t u = 0; u < nodes; ++u) nodeOf[nav::getU32(b, h.subgoalOfNode.element(u))] = static_cast<std::uint32_t>(u);
-  const auto dist = [&](std::size_t u, std::size_t v) { return nav::getF64(b, h.tableDistance.element(u * nodes + v)); };
+  for (std::size_t u = 0; u < nodes; ++u)
+    nodeOf[nav::getU32(b, h.subgoalOfNode.element(u))] = static_cast<std::uint32_t>(u);
+  const auto dist = [&](std::size_t u, std::size_t v) {
+    return nav::getF64(b, h.tableDistance.element(u * nodes + v));
+  };
   // Find (u, t) and a global edge slot of u whose target is not closer to t.
   bool edited = false;
   for (std::size_t u = 0; u < nodes && !edited; ++u) {

@@ -17,8 +17,8 @@
 namespace sgrl::bench {
 
 /// The seven shared maps of the figures, in the order of its table.
-inline constexpr const char* kScenarioMaps[] = {"den520d.map",   "AR0011SR.map",       "Boston_0_512.map",
-                                                "brc202d.map",   "8room_000.map",      "random512-10-0.map",
+inline constexpr const char* kScenarioMaps[] = {"den520d.map",    "AR0011SR.map",  "Boston_0_512.map",
+                                                "brc202d.map",    "8room_000.map", "random512-10-0.map",
                                                 "maze512-1-0.map"};
 
 /// A map, its scenario's (start, goal) cells, and the graphs of one benchmark (Graphs).
@@ -43,7 +43,8 @@ const Scenario<Graphs>* loadScenario(const std::string& name, Build&& build) {
     auto s = std::make_unique<Scenario<Graphs>>();
     s->grid = map->grid;
     for (const auto& q : scen->queries)
-      s->queries.push_back({tools::scenToGridCell(q.start, s->grid.height()), tools::scenToGridCell(q.goal, s->grid.height())});
+      s->queries.push_back(
+          {tools::scenToGridCell(q.start, s->grid.height()), tools::scenToGridCell(q.goal, s->grid.height())});
     build(*s);
     slot = std::move(s);
   }

@@ -63,9 +63,9 @@ void BM_FullBuild(benchmark::State& state) {
     benchmark::DoNotOptimize(map.squaredCellDistances().data());
   }
   state.counters["cells"] = static_cast<double>(grid.cellCount());
-  state.counters["time_per_cell"] = benchmark::Counter(static_cast<double>(grid.cellCount()),
-                                                       benchmark::Counter::kIsIterationInvariantRate |
-                                                           benchmark::Counter::kInvert);
+  state.counters["time_per_cell"] =
+      benchmark::Counter(static_cast<double>(grid.cellCount()),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FullBuild)->Unit(benchmark::kMillisecond);
 
@@ -78,9 +78,9 @@ void BM_FullRebuildInPlace(benchmark::State& state) {
     benchmark::DoNotOptimize(map.squaredCellDistances().data());
   }
   state.counters["blocked_fraction"] = static_cast<double>(grid.blockedCount()) / static_cast<double>(grid.cellCount());
-  state.counters["time_per_cell"] = benchmark::Counter(static_cast<double>(grid.cellCount()),
-                                                       benchmark::Counter::kIsIterationInvariantRate |
-                                                           benchmark::Counter::kInvert);
+  state.counters["time_per_cell"] =
+      benchmark::Counter(static_cast<double>(grid.cellCount()),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FullRebuildInPlace)->Unit(benchmark::kMillisecond);
 
@@ -138,7 +138,8 @@ void BM_Obstacle3x3AppearsAndDisappears(benchmark::State& state) {
     touched += map.lastUpdateStats().floodCells + map.lastUpdateStats().recomputedCells;
     benchmark::DoNotOptimize(map.squaredCellDistances().data());
   }
-  const double update = (cpuNow() - start) / static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
+  const double update =
+      (cpuNow() - start) / static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
   state.counters["clearance_cells"] = clearance;
   state.counters["cells_touched"] = static_cast<double>(touched);
   state.counters["cells_changed"] = static_cast<double>(changed);

@@ -13,7 +13,7 @@ namespace {
 
 using namespace sgrl;
 
-const char* const kMaps[] = {"den520d.map", "AR0011SR.map", "Boston_0_512.map", "brc202d.map",
+const char* const kMaps[] = {"den520d.map",   "AR0011SR.map",       "Boston_0_512.map", "brc202d.map",
                              "8room_000.map", "random512-10-0.map", "maze512-1-0.map"};
 
 void BM_GridAStar(benchmark::State& state) {
@@ -24,7 +24,8 @@ void BM_GridAStar(benchmark::State& state) {
   if (!map || !scen) return state.SkipWithError("cannot load the map or its scenario");
   std::vector<std::pair<Cell, Cell>> queries;
   for (const auto& q : scen->queries)
-    queries.push_back({tools::scenToGridCell(q.start, map->grid.height()), tools::scenToGridCell(q.goal, map->grid.height())});
+    queries.push_back(
+        {tools::scenToGridCell(q.start, map->grid.height()), tools::scenToGridCell(q.goal, map->grid.height())});
   GridAStarWorkspace ws;
   GridPath result;
   std::size_t i = 0;

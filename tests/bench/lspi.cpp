@@ -42,8 +42,9 @@ SampleSet syntheticOaSamples(const sgrl::OaSettings& oa, std::size_t count, std:
     for (std::size_t j = 0; j < 6; ++j) {
       // Forward closes in on the front sensors; turning rotates the view towards one side.
       const double front = (j == 2 || j == 3) ? -0.25 : -0.1;
-      const double turn = action == sgrl::Action::Left ? (j < 3 ? -0.15 : 0.15)
-                          : action == sgrl::Action::Right ? (j < 3 ? 0.15 : -0.15) : 0.0;
+      const double turn = action == sgrl::Action::Left    ? (j < 3 ? -0.15 : 0.15)
+                          : action == sgrl::Action::Right ? (j < 3 ? 0.15 : -0.15)
+                                                          : 0.0;
       next[j] = std::clamp(s[j] + front + turn + noise(rng), 0.05, maxRange);
     }
     const bool collided = *std::min_element(next.begin(), next.end()) < 0.3;
@@ -92,7 +93,8 @@ void BM_LspiOaDefault20Iterations(benchmark::State& state) {
 void BM_LspiOaPaper(benchmark::State& state) { runLspiBenchmark(state, sgrl::OaSettings::paper(), 1e-4); }
 
 void BM_LstdqSetup(benchmark::State& state) {
-  const SampleSet samples = syntheticOaSamples(sgrl::OaSettings::defaults(), static_cast<std::size_t>(state.range(0)), 42);
+  const SampleSet samples =
+      syntheticOaSamples(sgrl::OaSettings::defaults(), static_cast<std::size_t>(state.range(0)), 42);
   for (auto _ : state) {
     sgrl::tools::LstdqSolver solver(samples, {0.9, 100.0});
     benchmark::DoNotOptimize(solver.vectorB().data());
@@ -102,7 +104,8 @@ void BM_LstdqSetup(benchmark::State& state) {
 // Worst case per iteration: every solve follows an unrelated random policy, so most
 // samples change group (an LSPI run costs at most setup + iterations x this).
 void BM_LstdqSolveUnrelatedPolicies(benchmark::State& state) {
-  const SampleSet samples = syntheticOaSamples(sgrl::OaSettings::defaults(), static_cast<std::size_t>(state.range(0)), 42);
+  const SampleSet samples =
+      syntheticOaSamples(sgrl::OaSettings::defaults(), static_cast<std::size_t>(state.range(0)), 42);
   sgrl::tools::LstdqSolver solver(samples, {0.9, 100.0});
   std::mt19937_64 rng(3);
   std::normal_distribution<double> weight(0.0, 1.0);

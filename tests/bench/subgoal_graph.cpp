@@ -18,9 +18,7 @@ struct Graphs {
 using Scenario = bench::Scenario<Graphs>;
 
 const Scenario* scenario(const std::string& name) {
-  return bench::loadScenario<Graphs>(name, [](Scenario& s) {
-    s.graph = std::move(*SubgoalGraph::build(s.grid));
-  });
+  return bench::loadScenario<Graphs>(name, [](Scenario& s) { s.graph = std::move(*SubgoalGraph::build(s.grid)); });
 }
 
 const auto& kMaps = bench::kScenarioMaps;

@@ -35,8 +35,9 @@ const auto& kMaps = bench::kScenarioMaps;
 
 std::string label(const Scenario& s, const char* map) {
   return std::string(map) + " subgoals=" + std::to_string(s.twoLevel.subgoalCount()) +
-         " global=" + std::to_string(s.twoLevel.globalSubgoalCount()) + " edges=" +
-         std::to_string(s.twoLevel.edgeCount()) + " global_edges=" + std::to_string(s.twoLevel.globalEdgeCount());
+         " global=" + std::to_string(s.twoLevel.globalSubgoalCount()) +
+         " edges=" + std::to_string(s.twoLevel.edgeCount()) +
+         " global_edges=" + std::to_string(s.twoLevel.globalEdgeCount());
 }
 
 void BM_TwoLevelBuild(benchmark::State& state) {

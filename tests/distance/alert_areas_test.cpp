@@ -50,8 +50,8 @@ TEST(AlertAreas, DistanceEqualToThresholdIsNotAlert) {
   const AlertSettings settings{0.3, 0.9};
   EXPECT_TRUE(isAlertCell(map, 23, 1, settings));
   EXPECT_FALSE(isAlertCell(map, 24, 1, settings));
-  EXPECT_FALSE(isAlertCell(map, 0, 1, settings));    // blocked cells are obstacles, not alerts
-  EXPECT_FALSE(isAlertCell(map, -1, 1, settings));   // outside the map
+  EXPECT_FALSE(isAlertCell(map, 0, 1, settings));   // blocked cells are obstacles, not alerts
+  EXPECT_FALSE(isAlertCell(map, -1, 1, settings));  // outside the map
   EXPECT_TRUE(planningGrid(map, settings).blocked(23, 1));
   EXPECT_FALSE(planningGrid(map, settings).blocked(24, 1));
 }

@@ -66,14 +66,20 @@ TEST(DistanceMapFrames, IncrementalUpdatesCommuteWithFlipping) {
   const Grid grid = randomGrid(30, 21, 0.05, 9);
   const int w = grid.width(), h = grid.height();
   DistanceMap original = DistanceMap::build(grid).value();
-  DistanceMap flipped =
-      DistanceMap::build(remapped(grid, w, h, [&](int x, int y) { return Cell{x, h - 1 - y}; })).value();
+  DistanceMap flipped = DistanceMap::build(remapped(grid, w, h, [&](int x, int y) {
+                          return Cell{x, h - 1 - y};
+                        })).value();
   const CellRect rects[] = {{4, 2, 7, 5}, {0, 0, 1, 1}, {12, 15, 20, 17}, {4, 2, 7, 5}};
   bool block = true;
   for (const CellRect& r : rects) {
     const CellRect mirrored{r.x0, h - r.y1, r.x1, h - r.y0};
-    if (block) { original.setBlocked(r); flipped.setBlocked(mirrored); }
-    else { original.setFree(r); flipped.setFree(mirrored); }
+    if (block) {
+      original.setBlocked(r);
+      flipped.setBlocked(mirrored);
+    } else {
+      original.setFree(r);
+      flipped.setFree(mirrored);
+    }
     block = !block;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)

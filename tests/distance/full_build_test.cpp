@@ -18,10 +18,9 @@ void expectMatchesBruteForce(const Grid& grid, bool outsideIsBlocked) {
   const DistanceMap map = DistanceMap::build(grid, outsideIsBlocked).value();
   const auto expected = bruteForceSquared(grid, outsideIsBlocked);
   const long long mismatch = firstMismatch(map, expected);
-  ASSERT_EQ(mismatch, -1) << grid.width() << "x" << grid.height() << " outside=" << outsideIsBlocked
-                          << " cell (" << mismatch % std::max(grid.width(), 1) << ", "
-                          << mismatch / std::max(grid.width(), 1) << "): got "
-                          << map.squaredCellDistances()[static_cast<std::size_t>(mismatch)] << ", want "
+  ASSERT_EQ(mismatch, -1) << grid.width() << "x" << grid.height() << " outside=" << outsideIsBlocked << " cell ("
+                          << mismatch % std::max(grid.width(), 1) << ", " << mismatch / std::max(grid.width(), 1)
+                          << "): got " << map.squaredCellDistances()[static_cast<std::size_t>(mismatch)] << ", want "
                           << expected[static_cast<std::size_t>(mismatch)];
 }
 

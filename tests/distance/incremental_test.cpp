@@ -18,9 +18,9 @@ using test::randomGrid;
   for (int y = 0; y < map.height(); ++y)
     for (int x = 0; x < map.width(); ++x)
       if (map.squaredCellDistance(x, y) != rebuilt.squaredCellDistance(x, y))
-        return ::testing::AssertionFailure() << "cell (" << x << ", " << y << "): incremental "
-                                             << map.squaredCellDistance(x, y) << ", rebuild "
-                                             << rebuilt.squaredCellDistance(x, y);
+        return ::testing::AssertionFailure()
+               << "cell (" << x << ", " << y << "): incremental " << map.squaredCellDistance(x, y) << ", rebuild "
+               << rebuilt.squaredCellDistance(x, y);
   return ::testing::AssertionSuccess();
 }
 
@@ -29,15 +29,19 @@ CellRect randomRect(std::mt19937_64& rng, int width, int height) {
   std::uniform_int_distribution<int> kind(0, 9), px(-3, width + 2), py(-3, height + 2);
   const int x = px(rng), y = py(rng);
   switch (kind(rng)) {
-    case 0: case 1: case 2: return {x, y, x + 1, y + 1};
-    case 3: case 4: case 5: return {x - 1, y - 1, x + 2, y + 2};
+    case 0:
+    case 1:
+    case 2: return {x, y, x + 1, y + 1};
+    case 3:
+    case 4:
+    case 5: return {x - 1, y - 1, x + 2, y + 2};
     case 6: {
       std::uniform_int_distribution<int> side(1, 8);
       return {x, y, x + side(rng), y + side(rng)};
     }
     case 7: return {x, y, x + width / 2 + 1, y + 1};  // long thin rows/columns
     case 8: return {x, y, x + 1, y + height / 2 + 1};
-    default: return {-1, y, width + 1, y + 2};          // crosses the whole map
+    default: return {-1, y, width + 1, y + 2};  // crosses the whole map
   }
 }
 
@@ -48,9 +52,13 @@ void runRandomSequence(const Grid& start, bool outside, std::uint64_t seed, int 
   for (int step = 0; step < steps; ++step) {
     const CellRect rect = randomRect(rng, start.width(), start.height());
     const bool blocking = block(rng);
-    if (blocking) map.setBlocked(rect); else map.setFree(rect);
-    ASSERT_TRUE(equalsFullRebuild(map)) << "seed " << seed << " step " << step << (blocking ? " setBlocked" : " setFree")
-                                        << " [" << rect.x0 << "," << rect.x1 << ")x[" << rect.y0 << "," << rect.y1 << ")";
+    if (blocking)
+      map.setBlocked(rect);
+    else
+      map.setFree(rect);
+    ASSERT_TRUE(equalsFullRebuild(map)) << "seed " << seed << " step " << step
+                                        << (blocking ? " setBlocked" : " setFree") << " [" << rect.x0 << "," << rect.x1
+                                        << ")x[" << rect.y0 << "," << rect.y1 << ")";
     // The grid the map reflects is the start grid with the same edits applied.
   }
 }
@@ -93,7 +101,10 @@ TEST(DistanceMapIncremental, SparseObstaclesStressExactness) {
     for (int step = 0; step < 25; ++step) {
       const CellRect cell{px(rng), py(rng), 0, 0};
       const CellRect rect{cell.x0, cell.y0, cell.x0 + 1, cell.y0 + 1};
-      if (step % 3 == 2) map.setFree(rect); else map.setBlocked(rect);
+      if (step % 3 == 2)
+        map.setFree(rect);
+      else
+        map.setBlocked(rect);
       ASSERT_TRUE(equalsFullRebuild(map)) << "trial " << trial << " step " << step;
     }
     // The rebuild itself is checked against brute force in full_build_test; once per

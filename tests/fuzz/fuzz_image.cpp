@@ -22,7 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check(image.width > 0 && image.height > 0, "decoded image is empty");
   check(image.channels >= 1 && image.channels <= 4, "decoded image has an unsupported channel count");
   const auto pixelCount = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
-  check(pixelCount <= static_cast<std::size_t>(sgrl::tools::detail::kMaxImportCells), "decoded image exceeds the size limit");
+  check(pixelCount <= static_cast<std::size_t>(sgrl::tools::detail::kMaxImportCells),
+        "decoded image exceeds the size limit");
   check(image.pixels.size() == pixelCount * static_cast<std::size_t>(image.channels),
         "pixel buffer differs from width x height x channels");
   // The densest accepted encoding is 1-bit PNG: 8 pixels per byte, deflate expands at most
@@ -37,7 +38,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::size_t blocked = 0;
   for (std::size_t p = 0; p < pixelCount; ++p) {
     int sum = 0;
-    for (int c = 0; c < colours; ++c) sum += image.pixels[p * static_cast<std::size_t>(image.channels) + static_cast<std::size_t>(c)];
+    for (int c = 0; c < colours; ++c)
+      sum += image.pixels[p * static_cast<std::size_t>(image.channels) + static_cast<std::size_t>(c)];
     blocked += 2 * sum < colours * 255 ? 1 : 0;
   }
   check(blocked == grid.blockedCount(), "blocked cells differ from the pixels below half brightness");

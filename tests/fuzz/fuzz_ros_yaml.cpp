@@ -78,7 +78,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const int full = info.negate ? 3 : 0, empty = info.negate ? 0 : 3;
     check(grid.blocked(full, 0), "a pixel of occupancy 1 was imported as free");
     check(grid.blocked(empty, 0) == !(info.freeThresh > 0.0), "a pixel of occupancy 0 breaks the free_thresh rule");
-    if (info.mode == RosMapMode::Scale) check(grid.blocked(2, 0), "a transparent pixel in scale mode was imported as free");
+    if (info.mode == RosMapMode::Scale)
+      check(grid.blocked(2, 0), "a transparent pixel in scale mode was imported as free");
   } else {
     // Raw: the value 255 (above 100 %) is unknown, hence blocked; the value 0 is free iff free_thresh > 0.
     const int value255 = info.negate ? 0 : 3, value0 = info.negate ? 3 : 0;

@@ -21,7 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   encoding.compression = compressions[data[1] % 5];
   const std::int64_t count = 1 + ((data[2] | (data[3] << 8)) % 4096);
   const std::string source = "fuzz-input.tmj";
-  const auto result = sgrl::tools::detail::decodeTiledData(asText(data + 4, size - 4), encoding, count, source, "fuzz layer");
+  const auto result =
+      sgrl::tools::detail::decodeTiledData(asText(data + 4, size - 4), encoding, count, source, "fuzz layer");
   checkOkOrNamedError(result, source);
   if (!result.ok()) return 0;
   check(encoding.encoding != "xml" && encoding.compression != "lzma", "an unsupported encoding was accepted");

@@ -44,8 +44,8 @@ TEST(Downsample, MatchesBruteForceRecount) {
         for (auto policy : {DownsamplePolicy::AnyBlocked, DownsamplePolicy::Majority, DownsamplePolicy::AllBlocked}) {
           const Grid fine = randomGrid(width, height, ratio, seed++);
           const Grid coarse = sgrl::downsample(fine, factor, policy);
-          SCOPED_TRACE(::testing::Message() << width << "x" << height << " f=" << factor << " policy="
-                                            << static_cast<int>(policy));
+          SCOPED_TRACE(::testing::Message()
+                       << width << "x" << height << " f=" << factor << " policy=" << static_cast<int>(policy));
           ASSERT_EQ(coarse.width(), (width + factor - 1) / factor);
           ASSERT_EQ(coarse.height(), (height + factor - 1) / factor);
           EXPECT_DOUBLE_EQ(coarse.cellSize(), 0.05 * factor);

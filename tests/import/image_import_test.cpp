@@ -13,8 +13,8 @@
 
 namespace {
 
-using sgrl::tools::ImportOptions;
 using sgrl::tools::importMap;
+using sgrl::tools::ImportOptions;
 
 constexpr int kWidth = 5, kHeight = 4;
 
@@ -123,7 +123,8 @@ TEST(ImportDispatch, DownsampleOptionIsApplied) {
     for (int x = 0; x < coarse->grid.width(); ++x) {
       bool any = false;
       for (int fy = 4 * y; fy < 4 * y + 4; ++fy)
-        for (int fx = 4 * x; fx < 4 * x + 4; ++fx) any = any || (fine->grid.inBounds(fx, fy) && fine->grid.blocked(fx, fy));
+        for (int fx = 4 * x; fx < 4 * x + 4; ++fx)
+          any = any || (fine->grid.inBounds(fx, fy) && fine->grid.blocked(fx, fy));
       EXPECT_EQ(coarse->grid.blocked(x, y), any) << x << "," << y;
     }
 }

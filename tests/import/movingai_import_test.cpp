@@ -30,8 +30,10 @@ RawMovingAi readRaw(const std::string& path) {
   in >> word;  // octile
   for (int i = 0; i < 2; ++i) {
     in >> word;
-    if (word == "height") in >> raw.height;
-    else in >> raw.width;
+    if (word == "height")
+      in >> raw.height;
+    else
+      in >> raw.width;
   }
   in >> word;  // map
   std::string line;
@@ -44,7 +46,7 @@ RawMovingAi readRaw(const std::string& path) {
 
 bool rawBlocked(char c) { return c == '@' || c == 'O' || c == 'T' || c == 'W'; }
 
-const char* const kMaps[] = {"den520d", "ost003d", "brc202d", "AR0011SR", "maze512-1-0",
+const char* const kMaps[] = {"den520d",        "ost003d",   "brc202d",      "AR0011SR", "maze512-1-0",
                              "random512-10-0", "8room_000", "Boston_0_512", "rmtst01"};
 
 TEST(MovingAiImport, EverySharedMapMatchesItsRawText) {

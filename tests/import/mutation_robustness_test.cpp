@@ -27,12 +27,12 @@ std::string mutate(const std::string& original, std::mt19937_64& rng) {
   for (int e = 0; e < edits && !text.empty(); ++e) {
     const std::size_t at = rng() % text.size();
     switch (rng() % 6) {
-      case 0: text[at] = static_cast<char>(rng() & 0xFF); break;                        // random byte
-      case 1: text[at] = "0123456789,[]{}\"<>=/-:.\n"[rng() % 25]; break;                 // structural byte
-      case 2: text.erase(at, 1 + rng() % 8); break;                                      // deletion
+      case 0: text[at] = static_cast<char>(rng() & 0xFF); break;           // random byte
+      case 1: text[at] = "0123456789,[]{}\"<>=/-:.\n"[rng() % 25]; break;  // structural byte
+      case 2: text.erase(at, 1 + rng() % 8); break;                        // deletion
       case 3: text.insert(at, std::string(1 + rng() % 3, static_cast<char>(rng() & 0xFF))); break;
-      case 4: text.resize(at); break;                                                    // truncation
-      case 5: text[at] = static_cast<char>(text[at] ^ (1 << (rng() % 8))); break;         // bit flip
+      case 4: text.resize(at); break;                                              // truncation
+      case 5: text[at] = static_cast<char>(text[at] ^ (1 << (rng() % 8))); break;  // bit flip
     }
   }
   return text;
@@ -70,12 +70,14 @@ std::vector<Corpus> corpus() {
       EXPECT_EQ(r->cellCount(), static_cast<std::size_t>(r->width()) * static_cast<std::size_t>(r->height()));
     }
   };
-  items.push_back({"movingai", "type octile\r\nheight 4\r\nwidth 5\r\nmap\r\n@@@@@\r\n@..G@\r\n@TSW@\r\n@@@@@\r\n",
-                   [](const std::string& b) { expectOkOrMessage(sgrl::tools::parseMovingAiMap(b, "fuzz.map"), "map"); }});
-  items.push_back({"ros-yaml",
-                   "image: m.pgm # c\nresolution: 0.05\norigin: [-1.0, 2.5, 0.0]\nnegate: 0\noccupied_thresh: 0.65\n"
-                   "free_thresh: 0.196\nmode: trinary\n",
-                   [](const std::string& b) { expectOkOrMessage(sgrl::tools::parseRosMapYaml(b, "fuzz.yaml"), "yaml"); }});
+  items.push_back(
+      {"movingai", "type octile\r\nheight 4\r\nwidth 5\r\nmap\r\n@@@@@\r\n@..G@\r\n@TSW@\r\n@@@@@\r\n",
+       [](const std::string& b) { expectOkOrMessage(sgrl::tools::parseMovingAiMap(b, "fuzz.map"), "map"); }});
+  items.push_back(
+      {"ros-yaml",
+       "image: m.pgm # c\nresolution: 0.05\norigin: [-1.0, 2.5, 0.0]\nnegate: 0\noccupied_thresh: 0.65\n"
+       "free_thresh: 0.196\nmode: trinary\n",
+       [](const std::string& b) { expectOkOrMessage(sgrl::tools::parseRosMapYaml(b, "fuzz.yaml"), "yaml"); }});
   const auto image = [](const std::string& b) {
     auto r = sgrl::tools::decodeImage(b, "fuzz.img");
     expectOkOrMessage(r, "image");
@@ -105,7 +107,8 @@ std::vector<Corpus> corpus() {
   map.height = 5;
   map.tilesets.push_back({1, {1}, 4, ""});
   tiled::Layer layer{"ground", false, 0, 0, 6, 5, {}};
-  for (int i = 0; i < 30; ++i) layer.gids.push_back(static_cast<std::uint32_t>(i % 3) | (i % 7 == 0 ? 0x80000000u : 0u));
+  for (int i = 0; i < 30; ++i)
+    layer.gids.push_back(static_cast<std::uint32_t>(i % 3) | (i % 7 == 0 ? 0x80000000u : 0u));
   map.layers = {layer};
   tiled::Map infinite = map;
   infinite.infinite = true;

@@ -42,7 +42,8 @@ TEST(OfficeMap, JsonAndTmxAgreeAndFollowTheTileProperties) {
     for (int x = 0; x < 50; ++x) {
       bool blocked = false;
       for (const auto& layer : doc["layers"])
-        blocked = blocked || colliding.count(layer["data"][static_cast<std::size_t>(row * 50 + x)].get<std::uint32_t>());
+        blocked =
+            blocked || colliding.count(layer["data"][static_cast<std::size_t>(row * 50 + x)].get<std::uint32_t>());
       EXPECT_EQ(json->grid.blocked(x, 49 - row), blocked) << x << "," << row;
     }
 }
@@ -67,7 +68,9 @@ TEST(OfficeMap, OuterWallsAndConnectedPlanningGrid) {
           if (grid.blocked(bx, by)) nearest = std::min(nearest, std::hypot(bx - x, by - y));
       open[static_cast<std::size_t>(y * 50 + x)] = nearest >= kAlert;
     }
-  const auto isOpen = [&](int x, int y) { return x >= 0 && y >= 0 && x < 50 && y < 50 && open[static_cast<std::size_t>(y * 50 + x)]; };
+  const auto isOpen = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < 50 && y < 50 && open[static_cast<std::size_t>(y * 50 + x)];
+  };
   // Flood fill (8-connected, no corner cutting) from the first open cell.
   std::vector<bool> seen(2500, false);
   std::vector<std::pair<int, int>> stack;

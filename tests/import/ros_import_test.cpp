@@ -30,15 +30,19 @@ RawPgm readPgm(const std::string& path) {
   std::size_t pos = 0;
   auto skipSpaceAndComments = [&] {
     while (pos < bytes.size()) {
-      if (std::isspace(static_cast<unsigned char>(bytes[pos]))) ++pos;
-      else if (bytes[pos] == '#') while (pos < bytes.size() && bytes[pos] != '\n') ++pos;
-      else break;
+      if (std::isspace(static_cast<unsigned char>(bytes[pos])))
+        ++pos;
+      else if (bytes[pos] == '#')
+        while (pos < bytes.size() && bytes[pos] != '\n') ++pos;
+      else
+        break;
     }
   };
   auto readNumber = [&] {
     skipSpaceAndComments();
     int value = 0;
-    while (pos < bytes.size() && std::isdigit(static_cast<unsigned char>(bytes[pos]))) value = value * 10 + (bytes[pos++] - '0');
+    while (pos < bytes.size() && std::isdigit(static_cast<unsigned char>(bytes[pos])))
+      value = value * 10 + (bytes[pos++] - '0');
     return value;
   };
   RawPgm pgm;
@@ -84,7 +88,8 @@ TEST(RosImport, SharedWillowMapsFollowThePixelRule) {
     std::size_t mismatches = 0, freeCells = 0;
     for (int row = 0; row < pgm.height; ++row)
       for (int x = 0; x < pgm.width; ++x) {
-        const int p = pgm.pixels[static_cast<std::size_t>(row) * static_cast<std::size_t>(pgm.width) + static_cast<std::size_t>(x)];
+        const int p = pgm.pixels[static_cast<std::size_t>(row) * static_cast<std::size_t>(pgm.width) +
+                                 static_cast<std::size_t>(x)];
         const bool isFree = (255.0 - p) / 255.0 < 0.196;
         freeCells += isFree;
         mismatches += grid.free(x, pgm.height - 1 - row) != isFree;
@@ -114,9 +119,11 @@ const std::vector<unsigned char> kTinyPixels = {255, 0, 205, 230, 50, 100};
 TEST(RosImport, TrinaryNegateRawAndOrigin) {
   const std::string dir = sgrl::test::scratchDir("ros_modes");
   {
-    const std::string yaml = writeRosMap(dir,
-        "image: tiny.pgm  # next to the yaml\nresolution: 0.25\norigin: [-1.5, 2.0, 0.0]\n"
-        "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", kTinyPixels, 3, 2);
+    const std::string yaml =
+        writeRosMap(dir,
+                    "image: tiny.pgm  # next to the yaml\nresolution: 0.25\norigin: [-1.5, 2.0, 0.0]\n"
+                    "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+                    kTinyPixels, 3, 2);
     auto imported = importMap(yaml);
     ASSERT_TRUE(imported.ok()) << imported.message();
     const sgrl::Grid& g = imported->grid;
@@ -131,7 +138,8 @@ TEST(RosImport, TrinaryNegateRawAndOrigin) {
     EXPECT_TRUE(g.blocked(2, 0));
   }
   {
-    const std::string yaml = writeRosMap(dir,
+    const std::string yaml = writeRosMap(
+        dir,
         "image: tiny.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 1\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
         kTinyPixels, 3, 2);
     auto imported = importMap(yaml);
@@ -141,7 +149,8 @@ TEST(RosImport, TrinaryNegateRawAndOrigin) {
     EXPECT_FALSE(imported->grid.blocked(1, 1));
   }
   {
-    const std::string yaml = writeRosMap(dir,
+    const std::string yaml = writeRosMap(
+        dir,
         "image: tiny.pgm\nresolution: 1\norigin: [0, 0, 0]\nmode: raw\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
         kTinyPixels, 3, 2);
     auto imported = importMap(yaml);
@@ -163,9 +172,10 @@ const std::string kGood =
     "image: m.pgm\nresolution: 0.05\norigin: [1, 2, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
 
 TEST(RosImport, YamlSubsetParsing) {
-  auto info = parseRosMapYaml("---\n# header\nimage: \"m p.pgm\" # quoted\nresolution: 0.05\norigin: [1.5,\n  -2, 0.0]\n"
-                              "occupied_thresh: 0.7\nfree_thresh: 0.1\nmode: Scale\nextra_key: ignored\n",
-                              "d/x.yaml");
+  auto info = parseRosMapYaml(
+      "---\n# header\nimage: \"m p.pgm\" # quoted\nresolution: 0.05\norigin: [1.5,\n  -2, 0.0]\n"
+      "occupied_thresh: 0.7\nfree_thresh: 0.1\nmode: Scale\nextra_key: ignored\n",
+      "d/x.yaml");
   ASSERT_TRUE(info.ok()) << info.message();
   EXPECT_EQ(info->imagePath, (std::filesystem::path("d") / "m p.pgm").string());
   EXPECT_DOUBLE_EQ(info->originX, 1.5);
@@ -183,32 +193,41 @@ TEST(RosImport, BadYamlNamesFileAndField) {
   expectYamlError("image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.65\n", "field 'free_thresh'");
   expectYamlError("image: m.pgm\nresolution: -1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
                   "line 2, field 'resolution'");
-  expectYamlError("image: m.pgm\nresolution: abc\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "resolution");
-  expectYamlError("image: m.pgm\nresolution: 1\norigin: [0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "line 3, field 'origin'");
-  expectYamlError("image: m.pgm\nresolution: 1\norigin: [0, x, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "field 'origin'");
-  expectYamlError("image: m.pgm\nresolution: 1\norigin: [0, 0, 0.5]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "yaw");
-  expectYamlError("image: m.pgm\nresolution: 1\norigin: [0, 0, 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "closing ']'");
+  expectYamlError("image: m.pgm\nresolution: abc\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+                  "resolution");
+  expectYamlError("image: m.pgm\nresolution: 1\norigin: [0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+                  "line 3, field 'origin'");
+  expectYamlError("image: m.pgm\nresolution: 1\norigin: [0, x, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+                  "field 'origin'");
+  expectYamlError("image: m.pgm\nresolution: 1\norigin: [0, 0, 0.5]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+                  "yaw");
+  expectYamlError("image: m.pgm\nresolution: 1\norigin: [0, 0, 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+                  "closing ']'");
   expectYamlError(kGood + "negate: 2\n", "field 'negate'");
   expectYamlError(kGood + "mode: fancy\n", "field 'mode'");
   expectYamlError(kGood + "image: again.pgm\n", "duplicate key");
   expectYamlError(kGood + "  indented: 1\n", "line 6");
   expectYamlError(kGood + "just words\n", "line 6");
   expectYamlError(kGood + "nested:\n", "line 6");
-  expectYamlError("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 1.5\nfree_thresh: 0.196\n", "occupied_thresh");
-  expectYamlError("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.1\nfree_thresh: 0.5\n", "free_thresh");
+  expectYamlError("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 1.5\nfree_thresh: 0.196\n",
+                  "occupied_thresh");
+  expectYamlError("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.1\nfree_thresh: 0.5\n",
+                  "free_thresh");
   expectYamlError("image: \"m.pgm\nresolution: 1\n", "line 1");
 }
 
 TEST(RosImport, MissingOrBadImageNamesTheYamlField) {
   const std::string dir = sgrl::test::scratchDir("ros_bad_image");
-  std::ofstream(dir + "/a.yaml") << "image: absent.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  std::ofstream(dir + "/a.yaml")
+      << "image: absent.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
   auto missing = importMap(dir + "/a.yaml");
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.message().find("a.yaml"), std::string::npos) << missing.message();
   EXPECT_NE(missing.message().find("field 'image'"), std::string::npos) << missing.message();
 
   std::ofstream(dir + "/garbage.pgm") << "P5\n10 10\n255\nxx";  // truncated raster
-  std::ofstream(dir + "/b.yaml") << "image: garbage.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  std::ofstream(dir + "/b.yaml")
+      << "image: garbage.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
   auto garbage = importMap(dir + "/b.yaml");
   ASSERT_FALSE(garbage.ok());
   EXPECT_NE(garbage.message().find("garbage.pgm"), std::string::npos) << garbage.message();

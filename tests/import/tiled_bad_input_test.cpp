@@ -45,34 +45,100 @@ TEST(TiledBadInput, JsonErrorsNameFileAndField) {
   expectJsonError(good.substr(0, good.size() / 2), "not valid JSON", "truncated");
   expectJsonError("", "not valid JSON", "empty");
   expectJsonError("[1, 2]", "top level", "array");
-  { json j = goodJson(); j.erase("width"); expectJsonError(j.dump(), "field 'width'", "no_width"); }
-  { json j = goodJson(); j["height"] = "two"; expectJsonError(j.dump(), "field 'height'", "string_height"); }
-  { json j = goodJson(); j["width"] = 0; expectJsonError(j.dump(), "width/height", "zero_width"); }
-  { json j = goodJson(); j.erase("layers"); expectJsonError(j.dump(), "field 'layers'", "no_layers"); }
-  { json j = goodJson(); j["layers"] = json::array(); expectJsonError(j.dump(), "no tile layer", "empty_layers"); }
-  { json j = goodJson(); j["layers"][0].erase("data"); expectJsonError(j.dump(), "layers[0] 'ground', field 'data'", "no_data"); }
-  { json j = goodJson(); j["layers"][0]["data"] = {1, 2}; expectJsonError(j.dump(), "has 2 tiles; expected width x height = 6", "short_csv"); }
-  { json j = goodJson(); j["layers"][0]["data"][1] = -4; expectJsonError(j.dump(), "field 'data'[1]", "negative_gid"); }
-  { json j = goodJson(); j["layers"][0]["width"] = 4; expectJsonError(j.dump(), "'width'/'height'", "layer_size"); }
-  { json j = goodJson(); j["layers"][0]["type"] = "tiles"; expectJsonError(j.dump(), "field 'type'", "layer_type"); }
-  { json j = goodJson(); j["orientation"] = "isometric"; expectJsonError(j.dump(), "field 'orientation'", "iso"); }
-  { json j = goodJson(); j["tilesets"][0].erase("firstgid"); expectJsonError(j.dump(), "tilesets[0], field 'firstgid'", "no_firstgid"); }
-  { json j = goodJson(); j["tilesets"][0] = {{"firstgid", 1}, {"source", "absent.tsj"}};
-    expectJsonError(j.dump(), "tilesets[0], field 'source'", "missing_tsj"); }
-  { json j = goodJson(); j["infinite"] = true; expectJsonError(j.dump(), "field 'chunks'", "no_chunks"); }
-  { json j = goodJson(); j["infinite"] = true; j["layers"][0]["chunks"] = json::array();
-    expectJsonError(j.dump(), "no chunks", "empty_chunks"); }
-  { json j = goodJson(); j["infinite"] = true;
+  {
+    json j = goodJson();
+    j.erase("width");
+    expectJsonError(j.dump(), "field 'width'", "no_width");
+  }
+  {
+    json j = goodJson();
+    j["height"] = "two";
+    expectJsonError(j.dump(), "field 'height'", "string_height");
+  }
+  {
+    json j = goodJson();
+    j["width"] = 0;
+    expectJsonError(j.dump(), "width/height", "zero_width");
+  }
+  {
+    json j = goodJson();
+    j.erase("layers");
+    expectJsonError(j.dump(), "field 'layers'", "no_layers");
+  }
+  {
+    json j = goodJson();
+    j["layers"] = json::array();
+    expectJsonError(j.dump(), "no tile layer", "empty_layers");
+  }
+  {
+    json j = goodJson();
+    j["layers"][0].erase("data");
+    expectJsonError(j.dump(), "layers[0] 'ground', field 'data'", "no_data");
+  }
+  {
+    json j = goodJson();
+    j["layers"][0]["data"] = {1, 2};
+    expectJsonError(j.dump(), "has 2 tiles; expected width x height = 6", "short_csv");
+  }
+  {
+    json j = goodJson();
+    j["layers"][0]["data"][1] = -4;
+    expectJsonError(j.dump(), "field 'data'[1]", "negative_gid");
+  }
+  {
+    json j = goodJson();
+    j["layers"][0]["width"] = 4;
+    expectJsonError(j.dump(), "'width'/'height'", "layer_size");
+  }
+  {
+    json j = goodJson();
+    j["layers"][0]["type"] = "tiles";
+    expectJsonError(j.dump(), "field 'type'", "layer_type");
+  }
+  {
+    json j = goodJson();
+    j["orientation"] = "isometric";
+    expectJsonError(j.dump(), "field 'orientation'", "iso");
+  }
+  {
+    json j = goodJson();
+    j["tilesets"][0].erase("firstgid");
+    expectJsonError(j.dump(), "tilesets[0], field 'firstgid'", "no_firstgid");
+  }
+  {
+    json j = goodJson();
+    j["tilesets"][0] = {{"firstgid", 1}, {"source", "absent.tsj"}};
+    expectJsonError(j.dump(), "tilesets[0], field 'source'", "missing_tsj");
+  }
+  {
+    json j = goodJson();
+    j["infinite"] = true;
+    expectJsonError(j.dump(), "field 'chunks'", "no_chunks");
+  }
+  {
+    json j = goodJson();
+    j["infinite"] = true;
+    j["layers"][0]["chunks"] = json::array();
+    expectJsonError(j.dump(), "no chunks", "empty_chunks");
+  }
+  {
+    json j = goodJson();
+    j["infinite"] = true;
     j["layers"][0]["chunks"] = json::array({{{"x", 0}, {"y", 0}, {"width", 16}, {"height", 16}, {"data", {1, 2}}}});
-    expectJsonError(j.dump(), "chunks[0], field 'data'", "chunk_size"); }
-  { json j = goodJson(); j["infinite"] = true;
+    expectJsonError(j.dump(), "chunks[0], field 'data'", "chunk_size");
+  }
+  {
+    json j = goodJson();
+    j["infinite"] = true;
     j["layers"][0]["chunks"] = json::array({{{"x", 0}, {"y", 0}, {"width", -16}, {"height", 16}, {"data", {1}}}});
-    expectJsonError(j.dump(), "chunks[0]", "chunk_negative"); }
+    expectJsonError(j.dump(), "chunks[0]", "chunk_negative");
+  }
 
   const std::string raw = tiled::littleEndian(kGids);
   expectJsonError(withLayerData("AQAA!AAA", "").dump(), "invalid base64 character '!'", "b64_char");
   expectJsonError(withLayerData("AQA", "").dump(), "multiple of 4", "b64_length");
-  expectJsonError(withLayerData(tiled::base64(raw.substr(0, 20)), "").dump(), "holds 20 bytes; expected 24", "b64_size");
+  expectJsonError(withLayerData(tiled::base64(raw.substr(0, 20)), "").dump(), "holds 20 bytes; expected 24",
+                  "b64_size");
   expectJsonError(withLayerData(tiled::base64(tiled::deflateBytes(raw.substr(0, 16), false)), "zlib").dump(),
                   "decompresses to 16 bytes; expected 24", "zlib_short");
   expectJsonError(withLayerData(tiled::base64(tiled::deflateBytes(raw + raw, false)), "zlib").dump(),
@@ -81,14 +147,19 @@ TEST(TiledBadInput, JsonErrorsNameFileAndField) {
                   "decompresses to 12 bytes; expected 24", "zstd_short");
   {
     const std::string gz = tiled::deflateBytes(raw, true);
-    expectJsonError(withLayerData(tiled::base64(gz.substr(0, gz.size() - 12)), "gzip").dump(), "gzip data is truncated", "gzip_cut");
+    expectJsonError(withLayerData(tiled::base64(gz.substr(0, gz.size() - 12)), "gzip").dump(), "gzip data is truncated",
+                    "gzip_cut");
     const std::string zs = tiled::zstdBytes(raw);
     expectJsonError(withLayerData(tiled::base64(zs.substr(0, zs.size() - 3)), "zstd").dump(), "zstd data", "zstd_cut");
   }
-  expectJsonError(withLayerData(tiled::base64("not zlib at all!"), "zlib").dump(), "zlib data is corrupt", "zlib_garbage");
+  expectJsonError(withLayerData(tiled::base64("not zlib at all!"), "zlib").dump(), "zlib data is corrupt",
+                  "zlib_garbage");
   expectJsonError(withLayerData(tiled::base64(raw), "lz4").dump(), "compression 'lz4'", "lz4");
-  { json j = withLayerData(tiled::base64(raw), ""); j["layers"][0]["encoding"] = "csv";
-    expectJsonError(j.dump(), "field 'encoding'", "string_csv"); }
+  {
+    json j = withLayerData(tiled::base64(raw), "");
+    j["layers"][0]["encoding"] = "csv";
+    expectJsonError(j.dump(), "field 'encoding'", "string_csv");
+  }
 }
 
 const std::string kGoodTmx = R"(<?xml version="1.0"?>
@@ -138,19 +209,24 @@ TEST(TiledBadInput, TmxErrorsNameFileAndField) {
   expectTmxError(tmxWithData(" encoding=\"csv\"", "1,0,x,0,0,1"), "CSV item 3 'x'", "csv_word");
   expectTmxError(tmxWithData(" encoding=\"xml\"", "1"), "attribute 'encoding'", "xml_encoding");
   expectTmxError(tmxWithData("", "<tile gid=\"1\"/>"), "1 <tile> elements", "few_tiles");
-  expectTmxError(tmxWithData("", "<tile/><tile/><tile/><tile/><tile/><tile/><tile/>"), "more <tile> elements", "many_tiles");
+  expectTmxError(tmxWithData("", "<tile/><tile/><tile/><tile/><tile/><tile/><tile/>"), "more <tile> elements",
+                 "many_tiles");
   expectTmxError(replaced(kGoodTmx, "<data encoding=\"csv\">1,0,2,\n0,0,1</data>", ""), "has no <data>", "no_data");
   const std::string raw = tiled::littleEndian(kGids);
   expectTmxError(tmxWithData(" encoding=\"base64\"", "AQAA%AAA"), "invalid base64", "b64_char");
-  expectTmxError(tmxWithData(" encoding=\"base64\" compression=\"zlib\"", tiled::base64(tiled::deflateBytes(raw.substr(4), false))),
+  expectTmxError(tmxWithData(" encoding=\"base64\" compression=\"zlib\"",
+                             tiled::base64(tiled::deflateBytes(raw.substr(4), false))),
                  "decompresses to 20 bytes; expected 24", "zlib_short");
-  expectTmxError(tmxWithData(" encoding=\"base64\" compression=\"zstd\"", tiled::base64(raw)), "zstd data is corrupt", "zstd_garbage");
-  expectTmxError(tmxWithData(" encoding=\"base64\" compression=\"brotli\"", tiled::base64(raw)), "compression 'brotli'", "brotli");
+  expectTmxError(tmxWithData(" encoding=\"base64\" compression=\"zstd\"", tiled::base64(raw)), "zstd data is corrupt",
+                 "zstd_garbage");
+  expectTmxError(tmxWithData(" encoding=\"base64\" compression=\"brotli\"", tiled::base64(raw)), "compression 'brotli'",
+                 "brotli");
   expectTmxError(replaced(replaced(kGoodTmx, "infinite=\"0\"", "infinite=\"1\""), "1,0,2,\n0,0,1",
                           "<chunk x=\"0\" y=\"0\" width=\"2\">1,2</chunk>"),
                  "attribute 'height'", "chunk_no_height");
-  expectTmxError(replaced(kGoodTmx, "<tileset firstgid=\"1\" name=\"t\">", "<tileset firstgid=\"1\" source=\"gone.tsx\">"),
-                 "attribute 'source'", "missing_tsx");
+  expectTmxError(
+      replaced(kGoodTmx, "<tileset firstgid=\"1\" name=\"t\">", "<tileset firstgid=\"1\" source=\"gone.tsx\">"),
+      "attribute 'source'", "missing_tsx");
 }
 
 }  // namespace

@@ -23,13 +23,17 @@ using sgrl::tools::parseTiledTmx;
 constexpr std::int64_t kInt64Min = std::numeric_limits<std::int64_t>::min();
 
 json chunk(std::int64_t x, std::int64_t y, int width, int height, std::uint32_t gid = 1) {
-  return {{"x", x}, {"y", y}, {"width", width}, {"height", height},
+  return {{"x", x},
+          {"y", y},
+          {"width", width},
+          {"height", height},
           {"data", std::vector<std::uint32_t>(static_cast<std::size_t>(width * height), gid)}};
 }
 
 json infiniteMap(const std::vector<std::pair<std::string, json>>& layerChunks) {
   json layers = json::array();
-  for (const auto& [name, chunks] : layerChunks) layers.push_back({{"type", "tilelayer"}, {"name", name}, {"chunks", chunks}});
+  for (const auto& [name, chunks] : layerChunks)
+    layers.push_back({{"type", "tilelayer"}, {"name", name}, {"chunks", chunks}});
   return {{"type", "map"}, {"orientation", "orthogonal"}, {"infinite", true}, {"layers", layers}};
 }
 
@@ -38,7 +42,8 @@ void expectContains(const std::string& message, const std::string& fragment) {
 }
 
 TEST(TiledExtremeChunks, JsonChunkAtInt64MinIsOutOfRange) {
-  const std::vector<std::pair<std::int64_t, std::int64_t>> corners = {{kInt64Min, 0}, {0, kInt64Min}, {kInt64Min, kInt64Min}};
+  const std::vector<std::pair<std::int64_t, std::int64_t>> corners = {
+      {kInt64Min, 0}, {0, kInt64Min}, {kInt64Min, kInt64Min}};
   for (const auto& [x, y] : corners) {
     const json map = infiniteMap({{"walls", json::array({chunk(x, y, 1, 1)})}});
     ASSERT_EQ(map["layers"][0]["chunks"][0]["x"].get<std::int64_t>(), x);  // survives the JSON round trip
@@ -49,7 +54,8 @@ TEST(TiledExtremeChunks, JsonChunkAtInt64MinIsOutOfRange) {
   }
   // Just inside the documented coordinate range is still accepted.
   const std::int64_t limit = std::int64_t{1} << 30;
-  const auto edge = parseTiledJson(infiniteMap({{"walls", json::array({chunk(-limit, -limit, 2, 1)})}}).dump(), "edge.tmj", {});
+  const auto edge =
+      parseTiledJson(infiniteMap({{"walls", json::array({chunk(-limit, -limit, 2, 1)})}}).dump(), "edge.tmj", {});
   ASSERT_TRUE(edge.ok()) << edge.message();
   EXPECT_EQ(edge->width(), 2);
   EXPECT_EQ(edge->height(), 1);
@@ -77,8 +83,9 @@ TEST(TiledExtremeChunks, TwoTinyChunksFarApartAreRejectedAsSparse) {
   ASSERT_LT(text.size(), 400u);
   const auto grid = parseTiledJson(text, "sparse.tmj", {});
   ASSERT_FALSE(grid.ok());
-  expectContains(grid.message(), "sparse.tmj: layer 'walls': chunks span 16384 x 16384 cells but hold only 2; "
-                                 "crop the map in Tiled");
+  expectContains(grid.message(),
+                 "sparse.tmj: layer 'walls': chunks span 16384 x 16384 cells but hold only 2; "
+                 "crop the map in Tiled");
 
   const std::string tmx = R"(<?xml version="1.0"?>
 <map orientation="orthogonal" infinite="1">
@@ -91,18 +98,20 @@ TEST(TiledExtremeChunks, TwoTinyChunksFarApartAreRejectedAsSparse) {
 </map>)";
   const auto fromTmx = parseTiledTmx(tmx, "sparse.tmx", {});
   ASSERT_FALSE(fromTmx.ok());
-  expectContains(fromTmx.message(), "sparse.tmx: layer 'ground': chunks span 16384 x 8192 cells but hold only 8; "
-                                    "crop the map in Tiled");
+  expectContains(fromTmx.message(),
+                 "sparse.tmx: layer 'ground': chunks span 16384 x 8192 cells but hold only 8; "
+                 "crop the map in Tiled");
 }
 
 TEST(TiledExtremeChunks, CompactLayersFarFromEachOtherAreRejectedTogether) {
   // Each layer alone is one chunk; only their union is sparse.
-  const json map = infiniteMap({{"north", json::array({chunk(0, 0, 4, 4)})},
-                                {"south", json::array({chunk(5000, 5000, 4, 4)})}});
+  const json map =
+      infiniteMap({{"north", json::array({chunk(0, 0, 4, 4)})}, {"south", json::array({chunk(5000, 5000, 4, 4)})}});
   const auto grid = parseTiledJson(map.dump(), "apart.tmj", {});
   ASSERT_FALSE(grid.ok());
-  expectContains(grid.message(), "apart.tmj: layers 'north', 'south' together: chunks span 5004 x 5004 cells but "
-                                 "hold only 32; crop the map in Tiled");
+  expectContains(grid.message(),
+                 "apart.tmj: layers 'north', 'south' together: chunks span 5004 x 5004 cells but "
+                 "hold only 32; crop the map in Tiled");
 }
 
 TEST(TiledExtremeChunks, SparseButSmallBoxIsStillImported) {
@@ -114,8 +123,8 @@ TEST(TiledExtremeChunks, SparseButSmallBoxIsStillImported) {
   ASSERT_EQ(grid->height(), 3001);
   EXPECT_EQ(grid->blockedCount(), 2u);
   // Grid cell (x, y) is Tiled tile (minX + x, maxY - 1 - y) with minX = -1000, maxY = 2001.
-  EXPECT_TRUE(grid->blocked(0, 3000));     // tile (-1000, -1000)
-  EXPECT_TRUE(grid->blocked(4000, 0));     // tile (3000, 2000)
+  EXPECT_TRUE(grid->blocked(0, 3000));  // tile (-1000, -1000)
+  EXPECT_TRUE(grid->blocked(4000, 0));  // tile (3000, 2000)
 }
 
 TEST(TiledExtremeChunks, LargeBoxWellCoveredByChunksIsImported) {
@@ -126,7 +135,10 @@ TEST(TiledExtremeChunks, LargeBoxWellCoveredByChunksIsImported) {
   std::vector<std::uint32_t> empty(512 * 512, 0), corner = empty;
   corner[511] = 1;  // top-right tile of the second chunk
   const auto packedChunk = [](std::int64_t x, std::int64_t y, const std::vector<std::uint32_t>& gids) {
-    return json{{"x", x}, {"y", y}, {"width", 512}, {"height", 512},
+    return json{{"x", x},
+                {"y", y},
+                {"width", 512},
+                {"height", 512},
                 {"data", tiled::base64(tiled::packed(gids, tiled::Encoding::Zlib))}};
   };
   json map = infiniteMap({{"walls", json::array({packedChunk(0, 0, empty), packedChunk(3584, 4096, corner)})}});

@@ -14,8 +14,8 @@
 namespace {
 
 namespace tiled = sgrl::test::tiled;
-using sgrl::tools::ImportOptions;
 using sgrl::tools::importMap;
+using sgrl::tools::ImportOptions;
 using tiled::Encoding;
 
 constexpr std::uint32_t kFlipBits[] = {0x80000000u, 0x40000000u, 0x20000000u, 0x10000000u};
@@ -83,14 +83,15 @@ TEST(TiledImport, EveryEncodingCompressionAndLayout) {
   const std::string dir = sgrl::test::scratchDir("tiled_encodings");
   int files = 0;
   for (bool tmx : {false, true})
-    for (Encoding e : {Encoding::Csv, Encoding::Base64, Encoding::Zlib, Encoding::Gzip, Encoding::Zstd, Encoding::XmlTiles})
+    for (Encoding e :
+         {Encoding::Csv, Encoding::Base64, Encoding::Zlib, Encoding::Gzip, Encoding::Zstd, Encoding::XmlTiles})
       for (bool infinite : {false, true})
         for (bool flipBits : {false, true}) {
           if (e == Encoding::XmlTiles && !tmx) continue;
           const Scenario s = propertyScenario(infinite, flipBits, 1000 + files);
           const std::string path = writeMap(dir, s, e, tmx, "map" + std::to_string(files++));
-          SCOPED_TRACE(std::string(tmx ? "tmx " : "json ") + tiled::encodingName(e) + (infinite ? " infinite" : " finite") +
-                       (flipBits ? " flipped" : ""));
+          SCOPED_TRACE(std::string(tmx ? "tmx " : "json ") + tiled::encodingName(e) +
+                       (infinite ? " infinite" : " finite") + (flipBits ? " flipped" : ""));
           auto imported = importMap(path);
           ASSERT_TRUE(imported.ok()) << imported.message();
           EXPECT_EQ(imported->format, tmx ? "tiled-tmx" : "tiled-json");
@@ -143,8 +144,10 @@ TEST(TiledImport, CollisionLayerRules) {
   for (const Case& c : cases)
     for (bool tmx : {false, true}) {
       SCOPED_TRACE(std::string(c.what) + (tmx ? " tmx" : " json"));
-      const Scenario s = layerScenario(static_cast<std::uint64_t>(seed), c.first, c.second, c.secondProperty, c.expectedLayer);
-      const std::string path = writeMap(dir, s, tmx ? Encoding::Base64 : Encoding::Csv, tmx, "rule" + std::to_string(seed++));
+      const Scenario s =
+          layerScenario(static_cast<std::uint64_t>(seed), c.first, c.second, c.secondProperty, c.expectedLayer);
+      const std::string path =
+          writeMap(dir, s, tmx ? Encoding::Base64 : Encoding::Csv, tmx, "rule" + std::to_string(seed++));
       ImportOptions options;
       options.tiledCollisionLayer = c.option;
       auto imported = importMap(path, options);
@@ -162,7 +165,8 @@ TEST(TiledImport, CustomPropertyName) {
   options.tiledCollisionProperty = "solid";
   auto imported = importMap(path, options);
   ASSERT_TRUE(imported.ok()) << imported.message();
-  EXPECT_EQ(imported->grid.blockedCount(), static_cast<std::size_t>(s.width * s.height));  // every ground tile is non-empty
+  EXPECT_EQ(imported->grid.blockedCount(),
+            static_cast<std::size_t>(s.width * s.height));  // every ground tile is non-empty
 }
 
 TEST(TiledImport, MissingOptionLayerIsAnError) {

@@ -103,7 +103,7 @@ struct Tileset {
   int firstGid = 1;
   std::vector<int> collisionTiles;  ///< local ids with collision=true
   int tileCount = 4;
-  std::string externalSource;       ///< if set, the map references this file instead of embedding
+  std::string externalSource;  ///< if set, the map references this file instead of embedding
 };
 
 struct Map {
@@ -164,14 +164,15 @@ inline nlohmann::json jsonTilesetBody(const Tileset& t) {
     const bool collision = std::find(t.collisionTiles.begin(), t.collisionTiles.end(), id) != t.collisionTiles.end();
     tiles.push_back({{"id", id}, {"properties", jsonProperties(collision)}});
   }
-  return {{"name", "tiles"}, {"tilewidth", 16}, {"tileheight", 16}, {"tilecount", t.tileCount}, {"columns", t.tileCount},
-          {"tiles", tiles}};
+  return {{"name", "tiles"},          {"tilewidth", 16},        {"tileheight", 16},
+          {"tilecount", t.tileCount}, {"columns", t.tileCount}, {"tiles", tiles}};
 }
 
 inline std::string toJson(const Map& map, Encoding e) {
-  nlohmann::json root = {{"type", "map"}, {"orientation", "orthogonal"}, {"renderorder", "right-down"},
-                         {"tilewidth", 16}, {"tileheight", 16}, {"infinite", map.infinite},
-                         {"width", map.width}, {"height", map.height}, {"version", "1.10"}};
+  nlohmann::json root = {
+      {"type", "map"},    {"orientation", "orthogonal"}, {"renderorder", "right-down"}, {"tilewidth", 16},
+      {"tileheight", 16}, {"infinite", map.infinite},    {"width", map.width},          {"height", map.height},
+      {"version", "1.10"}};
   root["tilesets"] = nlohmann::json::array();
   for (const Tileset& t : map.tilesets) {
     if (!t.externalSource.empty()) {
@@ -185,8 +186,13 @@ inline std::string toJson(const Map& map, Encoding e) {
   root["layers"] = nlohmann::json::array();
   int id = 1;
   for (const Layer& layer : map.layers) {
-    nlohmann::json l = {{"type", "tilelayer"}, {"id", id++}, {"name", layer.name}, {"opacity", 1}, {"visible", true},
-                        {"x", 0}, {"y", 0}};
+    nlohmann::json l = {{"type", "tilelayer"},
+                        {"id", id++},
+                        {"name", layer.name},
+                        {"opacity", 1},
+                        {"visible", true},
+                        {"x", 0},
+                        {"y", 0}};
     if (layer.collisionProperty) l["properties"] = jsonProperties(true);
     if (e != Encoding::Csv) l["encoding"] = "base64";
     if (!compressionName(e).empty()) l["compression"] = compressionName(e);
@@ -199,7 +205,8 @@ inline std::string toJson(const Map& map, Encoding e) {
       l["starty"] = layer.y;
       l["chunks"] = nlohmann::json::array();
       for (const Chunk& c : chunksOf(layer, map.chunkSize))
-        l["chunks"].push_back({{"x", c.x}, {"y", c.y}, {"width", c.width}, {"height", c.height}, {"data", jsonData(c.gids, e)}});
+        l["chunks"].push_back(
+            {{"x", c.x}, {"y", c.y}, {"width", c.width}, {"height", c.height}, {"data", jsonData(c.gids, e)}});
     }
     root["layers"].push_back(l);
   }
@@ -207,8 +214,8 @@ inline std::string toJson(const Map& map, Encoding e) {
 }
 
 inline std::string tmxProperties(bool collision) {
-  return std::string("<properties><property name=\"collision\" type=\"bool\" value=\"") + (collision ? "true" : "false") +
-         "\"/></properties>";
+  return std::string("<properties><property name=\"collision\" type=\"bool\" value=\"") +
+         (collision ? "true" : "false") + "\"/></properties>";
 }
 
 inline std::string tmxTilesetBody(const Tileset& t) {
@@ -239,16 +246,18 @@ inline std::string dataAttributes(Encoding e) {
 }
 
 inline std::string toTmx(const Map& map, Encoding e) {
-  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<map version=\"1.10\" orientation=\"orthogonal\" "
-                    "renderorder=\"right-down\" width=\"" + std::to_string(map.width) + "\" height=\"" +
-                    std::to_string(map.height) + "\" tilewidth=\"16\" tileheight=\"16\" infinite=\"" +
-                    (map.infinite ? "1" : "0") + "\">\n";
+  std::string out =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<map version=\"1.10\" orientation=\"orthogonal\" "
+      "renderorder=\"right-down\" width=\"" +
+      std::to_string(map.width) + "\" height=\"" + std::to_string(map.height) +
+      "\" tilewidth=\"16\" tileheight=\"16\" infinite=\"" + (map.infinite ? "1" : "0") + "\">\n";
   for (const Tileset& t : map.tilesets) {
     if (!t.externalSource.empty())
       out += " <tileset firstgid=\"" + std::to_string(t.firstGid) + "\" source=\"" + t.externalSource + "\"/>\n";
     else
-      out += " <tileset firstgid=\"" + std::to_string(t.firstGid) + "\" name=\"tiles\" tilewidth=\"16\" tileheight=\"16\" tilecount=\"" +
-             std::to_string(t.tileCount) + "\">\n" + tmxTilesetBody(t) + " </tileset>\n";
+      out += " <tileset firstgid=\"" + std::to_string(t.firstGid) +
+             "\" name=\"tiles\" tilewidth=\"16\" tileheight=\"16\" tilecount=\"" + std::to_string(t.tileCount) +
+             "\">\n" + tmxTilesetBody(t) + " </tileset>\n";
   }
   int id = 1;
   for (const Layer& layer : map.layers) {
@@ -278,8 +287,8 @@ inline std::string tsjText(const Tileset& t) {
 
 inline std::string tsxText(const Tileset& t) {
   return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<tileset version=\"1.10\" name=\"tiles\" tilewidth=\"16\" "
-         "tileheight=\"16\" tilecount=\"" + std::to_string(t.tileCount) + "\" columns=\"4\">\n" + tmxTilesetBody(t) +
-         "</tileset>\n";
+         "tileheight=\"16\" tilecount=\"" +
+         std::to_string(t.tileCount) + "\" columns=\"4\">\n" + tmxTilesetBody(t) + "</tileset>\n";
 }
 
 inline void writeFile(const std::string& path, const std::string& text) {

@@ -23,8 +23,7 @@ struct Rgb {
 // Every pixel and every channel different, so a flipped or mirrored image, or swapped
 // channels, cannot match.
 Rgb colourAt(int x, int rowFromTop) {
-  return {static_cast<unsigned char>(20 + 40 * x + rowFromTop),
-          static_cast<unsigned char>(230 - 70 * rowFromTop - x),
+  return {static_cast<unsigned char>(20 + 40 * x + rowFromTop), static_cast<unsigned char>(230 - 70 * rowFromTop - x),
           static_cast<unsigned char>((x * 37 + rowFromTop * 101 + 7) % 256)};
 }
 
@@ -55,13 +54,13 @@ std::string bmp24(bool topDown, int storedRows = kHeight) {
   std::string file = "BM";
   putU32(file, static_cast<std::uint32_t>(54 + raster.size()));
   putU32(file, 0);
-  putU32(file, 54);                                                       // raster offset
-  putU32(file, 40);                                                       // info header size
+  putU32(file, 54);  // raster offset
+  putU32(file, 40);  // info header size
   putU32(file, kWidth);
   putU32(file, static_cast<std::uint32_t>(topDown ? -kHeight : kHeight));  // two's complement
-  putU16(file, 1);                                                        // planes
-  putU16(file, 24);                                                       // bits per pixel
-  putU32(file, 0);                                                        // BI_RGB
+  putU16(file, 1);                                                         // planes
+  putU16(file, 24);                                                        // bits per pixel
+  putU32(file, 0);                                                         // BI_RGB
   putU32(file, static_cast<std::uint32_t>(raster.size()));
   putU32(file, 2835);
   putU32(file, 2835);

@@ -148,7 +148,8 @@ inline double rayGridBruteForce(Vec2 o, Vec2 d, const Grid& grid) {
   for (int y = 0; y < grid.height(); ++y)
     for (int x = 0; x < grid.width(); ++x)
       if (grid.blocked(x, y))
-        best = std::min(best, rayAabb(o, d, {org.x + x * s, org.y + y * s}, {org.x + (x + 1) * s, org.y + (y + 1) * s}));
+        best =
+            std::min(best, rayAabb(o, d, {org.x + x * s, org.y + y * s}, {org.x + (x + 1) * s, org.y + (y + 1) * s}));
   return best;
 }
 

@@ -62,8 +62,8 @@ TEST(Obstacles, BadShapesAndPlacementsAreRejectedWithAMessage) {
   rejects(CircleShape{-1.0}, {}, "radius");
   rejects(CircleShape{1.0}, {{NAN, 0.0}, 0.0}, "finite");
   rejects(PolygonShape{{{0, 0}, {1, 0}}}, {}, "vertices");
-  rejects(PolygonShape{{{0, 0}, {1, 0}, {2, 0}, {1, 1}}}, {}, "convex");             // collinear
-  rejects(PolygonShape{{{0, 0}, {2, 0}, {1, 0.5}, {2, 2}, {0, 2}}}, {}, "convex");   // reflex vertex
+  rejects(PolygonShape{{{0, 0}, {1, 0}, {2, 0}, {1, 1}}}, {}, "convex");            // collinear
+  rejects(PolygonShape{{{0, 0}, {2, 0}, {1, 0.5}, {2, 2}, {0, 2}}}, {}, "convex");  // reflex vertex
   rejects(PolygonShape{{{0, 0}, {1, 0}, {1, 0.001}, {0, 1}}}, {}, "closer");
   std::vector<Vec2> nine;
   for (int i = 0; i < 9; ++i) nine.push_back({std::cos(i * 2 * kPi / 9), std::sin(i * 2 * kPi / 9)});
@@ -153,9 +153,10 @@ TEST(Obstacles, DiskOverlapMatchesTheOracleForEveryShapeKind) {
   int near = 0;
   for (int i = 0; i < 20000; ++i) {
     const Vec2 p{coord(rng), coord(rng)};
-    const double gap = std::min({test::pointBoxDistance(p, box),
-                                 std::max(0.0, std::hypot(p.x - circle.centre.x, p.y - circle.centre.y) - circle.radius),
-                                 test::pointPolygonDistance(p, polygon)});
+    const double gap =
+        std::min({test::pointBoxDistance(p, box),
+                  std::max(0.0, std::hypot(p.x - circle.centre.x, p.y - circle.centre.y) - circle.radius),
+                  test::pointPolygonDistance(p, polygon)});
     if (std::abs(gap - radius) < 1e-4) continue;  // too close to call in floats
     near += std::abs(gap - radius) < 0.05;
     ASSERT_EQ(scene.overlapsDisk(p, radius), gap < radius) << p.x << "," << p.y << " gap " << gap;

@@ -117,12 +117,12 @@ TEST(StaticGeometry, OutsideTheMapIsBlocked) {
   ASSERT_TRUE(left.has_value());
   EXPECT_EQ(left->kind, BodyKind::Boundary);
   EXPECT_FALSE(scene.overlapsDisk({10.31, 22.0}, 0.3));
-  EXPECT_TRUE(scene.overlapsDisk({14.71, 22.0}, 0.3));   // right edge at x = 15
+  EXPECT_TRUE(scene.overlapsDisk({14.71, 22.0}, 0.3));  // right edge at x = 15
   EXPECT_FALSE(scene.overlapsDisk({14.69, 22.0}, 0.3));
-  EXPECT_TRUE(scene.overlapsDisk({12.0, 20.29}, 0.3));   // bottom edge at y = 20
-  EXPECT_TRUE(scene.overlapsDisk({12.0, 23.71}, 0.3));   // top edge at y = 24
-  EXPECT_TRUE(scene.overlapsDisk({9.0, 19.0}, 0.3));     // fully outside, past a corner
-  EXPECT_TRUE(scene.overlapsDisk({12.0, 26.0}, 0.3));    // fully outside, above
+  EXPECT_TRUE(scene.overlapsDisk({12.0, 20.29}, 0.3));  // bottom edge at y = 20
+  EXPECT_TRUE(scene.overlapsDisk({12.0, 23.71}, 0.3));  // top edge at y = 24
+  EXPECT_TRUE(scene.overlapsDisk({9.0, 19.0}, 0.3));    // fully outside, past a corner
+  EXPECT_TRUE(scene.overlapsDisk({12.0, 26.0}, 0.3));   // fully outside, above
   EXPECT_TRUE(scene.insideMap({10.0, 20.0}));
   EXPECT_FALSE(scene.insideMap({15.0, 22.0}));
 

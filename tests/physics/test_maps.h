@@ -61,7 +61,7 @@ inline Grid officeGrid(int roomsPerSide = 6, std::uint64_t seed = 7) {
   hline(height - 1, 0, width);
   vline(0, 0, height);
   vline(width - 1, 0, height);
-  const int lowerTop = wall + room;             // wall row between lower rooms and corridor
+  const int lowerTop = wall + room;                 // wall row between lower rooms and corridor
   const int upperBottom = lowerTop + 1 + corridor;  // wall row between corridor and upper rooms
   hline(lowerTop, 0, width);
   hline(upperBottom, 0, width);

@@ -182,8 +182,9 @@ TEST(Basis, NamesRoundTrip) {
     ASSERT_TRUE(parsed.ok());
     EXPECT_EQ(*parsed, f);
   }
-  EXPECT_EQ(parseExtraFeature("previous_action").message(),
-            "unknown extra feature \"previous_action\"; expected \"previous_action_left\" or \"previous_action_right\"");
+  EXPECT_EQ(
+      parseExtraFeature("previous_action").message(),
+      "unknown extra feature \"previous_action\"; expected \"previous_action_left\" or \"previous_action_right\"");
 }
 
 }  // namespace

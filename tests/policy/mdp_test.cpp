@@ -27,16 +27,16 @@ TEST(SaMdp, BasisInputsKeepTheAngleSign) {
 }
 
 TEST(SaMdp, RewardCasesOfSpec7) {
-  const SaSettings s;  // d_n 1.5, d_norm 10, behind threshold pi/2
+  const SaSettings s;                                   // d_n 1.5, d_norm 10, behind threshold pi/2
   EXPECT_DOUBLE_EQ(saReward(1.0, 0.3, s), 10.0);        // inside the tolerance
   EXPECT_DOUBLE_EQ(saReward(1.0, 3.0, s), 10.0);        // ... even when behind
   EXPECT_DOUBLE_EQ(saReward(4.0, 2.0, s), -2.0 / kPi);  // behind: -a~
   EXPECT_DOUBLE_EQ(saReward(4.0, -2.0, s), -2.0 / kPi);
   EXPECT_DOUBLE_EQ(saReward(4.0, 1.0, s), 1.0 - 0.4 - 1.0 / kPi);
   EXPECT_DOUBLE_EQ(saReward(4.0, -1.0, s), 1.0 - 0.4 - 1.0 / kPi);
-  EXPECT_DOUBLE_EQ(saReward(4.0, kPi / 2, s), 1.0 - 0.4 - 0.5);  // at the threshold: not behind
+  EXPECT_DOUBLE_EQ(saReward(4.0, kPi / 2, s), 1.0 - 0.4 - 0.5);     // at the threshold: not behind
   EXPECT_DOUBLE_EQ(saReward(25.0, 0.5, s), 1.0 - 1.0 - 0.5 / kPi);  // d~ saturates at 1
-  EXPECT_DOUBLE_EQ(saReward(1.5, 0.0, s), 1.0 - 0.15);  // d_g < d_n is strict
+  EXPECT_DOUBLE_EQ(saReward(1.5, 0.0, s), 1.0 - 0.15);              // d_g < d_n is strict
   SaSettings narrow;
   narrow.behindThreshold = 1.0;
   EXPECT_DOUBLE_EQ(saReward(4.0, 1.2, narrow), -1.2 / kPi);

@@ -51,8 +51,7 @@ TEST(Policy, GreedyActionIsTheArgmaxOfQ) {
     double s[6];
     for (double& v : s) v = reading(rng);
     const int prevIndex = previous(rng);  // -1: no previous action
-    const std::optional<Action> prev =
-        prevIndex < 0 ? std::nullopt : std::optional<Action>(actionFromIndex(prevIndex));
+    const std::optional<Action> prev = prevIndex < 0 ? std::nullopt : std::optional<Action>(actionFromIndex(prevIndex));
     const int action = actionIndex(policy->greedyAction(s, prev).value());
     EXPECT_EQ(action, explicitArgmax(*policy, s, prev));
     ++counts[action];
@@ -76,7 +75,8 @@ TEST(Policy, QValuesMatchTheBlockDotProducts) {
 
 TEST(Policy, TiesGoToTheLowestActionIndex) {
   const double s[] = {4.0, 0.3};
-  const Result<Policy> zero = Policy::create(MdpKind::SubgoalApproaching, saBasisSpec(), 3, std::vector<double>(45, 0.0));
+  const Result<Policy> zero =
+      Policy::create(MdpKind::SubgoalApproaching, saBasisSpec(), 3, std::vector<double>(45, 0.0));
   EXPECT_EQ(zero->greedyAction(s).value(), Action::Forward);
   // Only the constant term: left and right tie above forward.
   std::vector<double> w(45, 0.0);
@@ -113,7 +113,7 @@ TEST(Policy, RawSaStateIsNormalisedLikeTheMdpDefinesIt) {
 TEST(Policy, AngleSignDecidesBetweenLeftAndRight) {
   // Q(left) = +a_g/pi, Q(right) = -a_g/pi, Q(forward) = 0: only the sign of a_g separates them.
   std::vector<double> w(45, 0.0);
-  w[15 + 2] = 1.0;   // term 2 of the SA basis is x2 = a_g / pi (graded order: 1, x1, x2, ...)
+  w[15 + 2] = 1.0;  // term 2 of the SA basis is x2 = a_g / pi (graded order: 1, x1, x2, ...)
   w[30 + 2] = -1.0;
   const Result<Policy> policy = Policy::create(MdpKind::SubgoalApproaching, saBasisSpec(), 3, w);
   const double onLeft[] = {5.0, 0.8};

@@ -162,7 +162,7 @@ TEST(Canvas, CircleOutlineLeavesTheInsideUntouched) {
   Canvas canvas({0.0, 0.0}, {10.0, 10.0}, 8.0);
   canvas.setStrokeWidth(2.0);
   canvas.drawCircle({5.0, 5.0}, 3.0, colors::kBlack, false);
-  EXPECT_TRUE(isWhite(canvas.image().pixel(40, 40)));      // centre
+  EXPECT_TRUE(isWhite(canvas.image().pixel(40, 40)));  // centre
   // The ring has radius 24 px around pixel corner (40, 40).
   EXPECT_EQ(canvas.image().pixel(63, 39), colors::kBlack);  // right
   EXPECT_EQ(canvas.image().pixel(39, 16), colors::kBlack);  // top

@@ -47,8 +47,8 @@ TEST(Figure, ColumnStacksPanelsAndCaptionsGoBelow) {
 }
 
 TEST(Figure, AutomaticScaleKeepsFiguresBetween800And1600Pixels) {
-  const int sizes[][2] = {{12, 12}, {40, 30}, {100, 60}, {194, 194}, {256, 257}, {530, 481}, {512, 512},
-                          {1165, 945}, {182, 50}, {3000, 200}};
+  const int sizes[][2] = {{12, 12},   {40, 30},   {100, 60},   {194, 194}, {256, 257},
+                          {530, 481}, {512, 512}, {1165, 945}, {182, 50},  {3000, 200}};
   for (const auto& size : sizes)
     for (int panels = 1; panels <= 4; ++panels) {
       const PanelArrangement arrangement = chooseArrangement(size[0], size[1], panels);

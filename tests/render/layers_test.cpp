@@ -49,7 +49,8 @@ TEST(Layers, GridLayerIsBlackOnBlockedAndWhiteOnFree) {
   drawGridLayer(canvas, grid);
   for (int y = 0; y < grid.height(); ++y)
     for (int x = 0; x < grid.width(); ++x)
-      EXPECT_EQ(cellPixel(canvas, grid, x, y), grid.blocked(x, y) ? palette::kBlocked : palette::kFree) << x << "," << y;
+      EXPECT_EQ(cellPixel(canvas, grid, x, y), grid.blocked(x, y) ? palette::kBlocked : palette::kFree)
+          << x << "," << y;
   // Row y = 3 holds the pillar: it must appear in image row band 3 (from the top: 6 - 3 = 3).
   EXPECT_EQ(canvas.image().pixel(4 * kPixelsPerCell + 1, 3 * kPixelsPerCell + 1), palette::kBlocked);
 }
@@ -103,7 +104,7 @@ TEST(Layers, AlertLayerColoursAlertCellsYellowAndObstaclesBlack) {
   drawAlertLayer(canvas, obstacles, planning);
   for (int y = 0; y < obstacles.height(); ++y)
     for (int x = 0; x < obstacles.width(); ++x) {
-      const Color expected = obstacles.blocked(x, y) ? palette::kBlocked
+      const Color expected = obstacles.blocked(x, y)  ? palette::kBlocked
                              : planning.blocked(x, y) ? palette::kAlert
                                                       : palette::kFree;
       EXPECT_EQ(cellPixel(canvas, obstacles, x, y), expected) << x << "," << y;

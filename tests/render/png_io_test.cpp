@@ -21,8 +21,9 @@ Image randomImage(int width, int height, std::uint64_t seed) {
   Image image(width, height);
   for (int py = 0; py < height; ++py)
     for (int px = 0; px < width; ++px)
-      image.setPixel(px, py, Color{static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)),
-                                   static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng))});
+      image.setPixel(px, py,
+                     Color{static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)),
+                           static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng))});
   return image;
 }
 

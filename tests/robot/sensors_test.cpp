@@ -60,8 +60,8 @@ void expectReadingsNear(const SensorReadings& actual, const SensorReadings& expe
 }
 
 PhysicsScene sceneOf(const World& world) {
-  PhysicsScene scene(Grid(static_cast<int>(world.max.x - world.min.x), static_cast<int>(world.max.y - world.min.y),
-                          1.0, world.min));
+  PhysicsScene scene(
+      Grid(static_cast<int>(world.max.x - world.min.x), static_cast<int>(world.max.y - world.min.y), 1.0, world.min));
   for (const auto& b : world.boxes) (void)scene.addObstacle(BoxShape{b.halfWidth, b.halfHeight}, {b.centre, b.angle});
   for (const auto& c : world.circles) (void)scene.addObstacle(CircleShape{c.radius}, {c.centre, 0.0});
   return scene;
@@ -80,8 +80,8 @@ TEST(Sensors, ConesAndRaysFollowTheSpecLayout) {
     for (int i = 0; i < kSensorCount; ++i) {
       const auto expected = specRayAngles(i, n);
       for (int k = 0; k < n; ++k)
-        EXPECT_NEAR(sensors.rayAngles()[static_cast<std::size_t>(sensors.firstRay(i) + k)], expected[static_cast<std::size_t>(k)],
-                    1e-14)
+        EXPECT_NEAR(sensors.rayAngles()[static_cast<std::size_t>(sensors.firstRay(i) + k)],
+                    expected[static_cast<std::size_t>(k)], 1e-14)
             << "n " << n << " sensor " << i << " ray " << k;
     }
   }

@@ -88,7 +88,7 @@ TEST(Octile, DistanceAndWaypointLength) {
   const std::vector<Cell> waypoints = {{0, 0}, {3, 1}, {3, 5}};
   EXPECT_DOUBLE_EQ(waypointLength(waypoints), 2.0 + std::sqrt(2.0) + 4.0);
   const auto cells = refineToCells(waypoints);
-  ASSERT_EQ(cells.size(), 8u);  // 3 moves then 4 moves, plus the first cell
+  ASSERT_EQ(cells.size(), 8u);        // 3 moves then 4 moves, plus the first cell
   EXPECT_EQ(cells[1], (Cell{1, 1}));  // diagonal first
   const auto length = validCellPathLength(Grid(4, 6), cells);
   ASSERT_TRUE(length.has_value());

@@ -104,8 +104,7 @@ TEST(SubgoalGraph, EdgesAreExactlyTheDirectHReachablePairs) {
     // directHReachable between any two free cells agrees with brute force as well.
     for (const Cell a : test::randomFreeCells(grid, 15, seed))
       for (const Cell b : test::randomFreeCells(grid, 15, seed + 50))
-        EXPECT_EQ(graph.clearance().directHReachable(a, b),
-                  a == b || bruteDirectHReachable(grid, isSubgoal, a, b))
+        EXPECT_EQ(graph.clearance().directHReachable(a, b), a == b || bruteDirectHReachable(grid, isSubgoal, a, b))
             << "seed " << seed << " (" << a.x << "," << a.y << ") -> (" << b.x << "," << b.y << ")";
   }
   EXPECT_GT(edgesSeen, 200);

@@ -45,8 +45,10 @@ CellRect randomRect(std::mt19937_64& rng, const Grid& grid) {
   const int k = kind(rng);
   int x0 = px(rng), y0 = py(rng);
   if (k == 0) {  // touching a border
-    if (rng() % 2) x0 = (rng() % 2) ? 0 : grid.width() - 1;
-    else y0 = (rng() % 2) ? 0 : grid.height() - 1;
+    if (rng() % 2)
+      x0 = (rng() % 2) ? 0 : grid.width() - 1;
+    else
+      y0 = (rng() % 2) ? 0 : grid.height() - 1;
   }
   if (k <= 4) return {x0, y0, x0 + 1, y0 + 1};  // single cell
   std::uniform_int_distribution<int> size(1, std::max(2, std::min(grid.width(), grid.height()) / 3));
@@ -59,7 +61,7 @@ TEST(SubgoalRepair, EqualsFullRebuildAfterRandomEditSequences) {
     double density;
     int rectangles, edits;
   };
-  const Case cases[] = {{1, 1, 0.0, 0, 10},  {2, 5, 0.3, 0, 20},   {7, 7, 0.2, 0, 40},    {16, 11, 0.1, 1, 60},
+  const Case cases[] = {{1, 1, 0.0, 0, 10},    {2, 5, 0.3, 0, 20},    {7, 7, 0.2, 0, 40},    {16, 11, 0.1, 1, 60},
                         {30, 30, 0.25, 0, 60}, {40, 25, 0.05, 4, 60}, {64, 64, 0.15, 6, 30}, {120, 90, 0.1, 10, 15}};
   for (const Case& c : cases)
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {

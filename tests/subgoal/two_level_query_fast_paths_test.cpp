@@ -76,7 +76,8 @@ TEST(TwoLevelQueryFastPaths, EveryGoalFromSubgoalAndNonSubgoalStarts) {
   ASSERT_TRUE(graph.ok());
   std::vector<Cell> starts = test::randomFreeCells(grid, 3, 78);
   if (graph->subgoalCount() > 0) starts.push_back(graph->subgoal(0));
-  if (graph->subgoalCount() > 1) starts.push_back(graph->subgoal(static_cast<std::uint32_t>(graph->subgoalCount() - 1)));
+  if (graph->subgoalCount() > 1)
+    starts.push_back(graph->subgoal(static_cast<std::uint32_t>(graph->subgoalCount() - 1)));
   TwoLevelQueryWorkspace ws;
   for (const Cell s : starts) {
     const auto dist = test::dijkstraFrom(grid, s);

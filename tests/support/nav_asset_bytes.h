@@ -182,11 +182,13 @@ inline Bytes assemble(const std::vector<RawSection>& sections, std::uint32_t ver
   putU32(b, 28, static_cast<std::uint32_t>(kHeaderSize));
   for (std::size_t i = 0; i < sections.size(); ++i) {
     const std::size_t at = kHeaderSize + i * kEntrySize;
-    for (std::size_t c = 0; c < 4; ++c) b[at + c] = c < sections[i].type.size() ? static_cast<std::uint8_t>(sections[i].type[c]) : ' ';
+    for (std::size_t c = 0; c < 4; ++c)
+      b[at + c] = c < sections[i].type.size() ? static_cast<std::uint8_t>(sections[i].type[c]) : ' ';
     putU32(b, at + 4, sections[i].critical ? kCritical : 0);
     putU64(b, at + 8, offsets[i]);
     putU64(b, at + 16, sections[i].bytes.size());
-    if (!sections[i].bytes.empty()) std::memcpy(b.data() + offsets[i], sections[i].bytes.data(), sections[i].bytes.size());
+    if (!sections[i].bytes.empty())
+      std::memcpy(b.data() + offsets[i], sections[i].bytes.data(), sections[i].bytes.size());
   }
   reseal(b);
   return b;
@@ -196,7 +198,8 @@ inline Bytes assemble(const std::vector<RawSection>& sections, std::uint32_t ver
 inline Bytes insertSection(const Bytes& b, std::size_t index, const std::string& type, bool critical, Bytes payload) {
   std::vector<RawSection> sections = splitSections(b);
   index = std::min(index, sections.size());
-  sections.insert(sections.begin() + static_cast<std::ptrdiff_t>(index), RawSection{type, critical, std::move(payload)});
+  sections.insert(sections.begin() + static_cast<std::ptrdiff_t>(index),
+                  RawSection{type, critical, std::move(payload)});
   return assemble(sections, getU32(b, kVersionOffset));
 }
 inline Bytes appendSection(const Bytes& b, const std::string& type, bool critical, Bytes payload) {

@@ -143,9 +143,10 @@ TEST(Course, IsPassableWithTheBoxesButNotAlongThePlan) {
   bool blocked = false;
   for (std::size_t i = 1; i < w.size() && !blocked; ++i)
     for (double t = 0.0; t <= 1.0; t += 0.01)
-      blocked = blocked || test::diskOverlaps(course->map(),
-                                              {w[i - 1].x + t * (w[i].x - w[i - 1].x), w[i - 1].y + t * (w[i].y - w[i - 1].y)},
-                                              course->settings().robot.radius, boxes);
+      blocked = blocked ||
+                test::diskOverlaps(course->map(),
+                                   {w[i - 1].x + t * (w[i].x - w[i - 1].x), w[i - 1].y + t * (w[i].y - w[i - 1].y)},
+                                   course->settings().robot.radius, boxes);
   EXPECT_TRUE(blocked);
 }
 

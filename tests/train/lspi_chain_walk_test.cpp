@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "train/lspi.h"
 #include "sgrl/basis.h"
+#include "train/lspi.h"
 
 namespace sgrl::tools {
 namespace {
@@ -70,8 +70,7 @@ SampleSet chainSamples(const Basis& basis, std::uint64_t seed, bool onlyLeft = f
       const int next = move(s, direction);
       const double raw[] = {static_cast<double>(s)};
       const double rawNext[] = {static_cast<double>(next)};
-      EXPECT_TRUE(samples.addRaw(basis, raw, std::nullopt, a, reward(next), rawNext, std::nullopt,
-                                 false).ok());
+      EXPECT_TRUE(samples.addRaw(basis, raw, std::nullopt, a, reward(next), rawNext, std::nullopt, false).ok());
       s = next;
     }
   }

@@ -193,9 +193,10 @@ SampleSet oaSamples(std::uint64_t seed) {
     for (double& v : next) v = reading(rng);
     const Action a = actionFromIndex(action(rng));
     const bool collided = next[2] < 0.4;
-    EXPECT_TRUE(samples.addRaw(*basis, s, previous, actionIndex(a), oaReward(next, collided, a, previous, oa), next, a,
-                               collided)
-                    .ok());
+    EXPECT_TRUE(
+        samples
+            .addRaw(*basis, s, previous, actionIndex(a), oaReward(next, collided, a, previous, oa), next, a, collided)
+            .ok());
     previous = collided ? std::nullopt : std::optional<Action>(a);
   }
   return samples;

@@ -25,8 +25,9 @@ using nlohmann::json;
 std::vector<double> awkwardWeights(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<double> w(n);
-  const double edges[] = {0.0, -0.0, 0.1, 1.0 / 3.0, 5e-324, 2.2250738585072014e-308, 1.7976931348623157e308,
-                          -1e-300, 123456789012345678.0, 1.0};
+  const double edges[] = {
+      0.0, -0.0, 0.1, 1.0 / 3.0, 5e-324, 2.2250738585072014e-308, 1.7976931348623157e308, -1e-300, 123456789012345678.0,
+      1.0};
   for (std::size_t i = 0; i < n; ++i) {
     if (i < std::size(edges)) {
       w[i] = edges[i];
@@ -79,7 +80,9 @@ TEST(LspiPolicyJson, RoundTripIsExact) {
     EXPECT_EQ(read->policy.mdp(), policy.mdp());
     EXPECT_EQ(read->policy.basisSpec(), policy.basisSpec());
     ASSERT_EQ(read->policy.weights().size(), policy.weights().size());
-    EXPECT_EQ(std::memcmp(read->policy.weights().data(), policy.weights().data(), policy.weights().size() * sizeof(double)), 0);
+    EXPECT_EQ(
+        std::memcmp(read->policy.weights().data(), policy.weights().data(), policy.weights().size() * sizeof(double)),
+        0);
     ASSERT_TRUE(read->training.has_value());
     EXPECT_EQ(read->training->seed, info.seed);
     EXPECT_EQ(read->training->samples, info.samples);
@@ -94,8 +97,8 @@ TEST(LspiPolicyJson, RoundTripIsExact) {
     // Same decisions after the round trip.
     const double s[] = {0.9, 2.0, 4.5, 1.1, 0.6, 3.0};
     const double sa[] = {3.0, -0.7};
-    const std::span<const double> raw = policy.mdp() == MdpKind::ObstacleAvoiding ? std::span<const double>(s)
-                                                                                 : std::span<const double>(sa);
+    const std::span<const double> raw =
+        policy.mdp() == MdpKind::ObstacleAvoiding ? std::span<const double>(s) : std::span<const double>(sa);
     EXPECT_EQ(read->policy.greedyAction(raw, Action::Left).value(), policy.greedyAction(raw, Action::Left).value());
   }
 }
@@ -156,7 +159,11 @@ TEST(LspiPolicyJson, BadFilesNameFileAndField) {
       {"weight_type", [](json& d) { d["weights"][0][3] = "x"; }, "'weights[0][3]'"},
       {"blocks", [](json& d) { d["weights"].erase(2); }, "'weights'"},
       {"unknown", [](json& d) { d["wieghts"] = 1; }, "'wieghts'"},
-      {"training", [](json& d) { d["training"] = {{"seed", -3}}; }, "'training.seed'"},
+      {"training",
+       [](json& d) {
+         d["training"] = {{"seed", -3}};
+       },
+       "'training.seed'"},
       {"inputs", [](json& d) { d["basis"]["inputs"].erase(5); }, "'basis.inputs'"},
   };
   for (const Case& c : cases) {

@@ -171,8 +171,8 @@ TEST(Sampler, SaSubgoalsAreTwoToTenAwayAndReachingOneIsTerminal) {
       }
     }
     // The signed angle: positive when the subgoal is on the left (cross product > 0).
-    const double cross = std::cos(t.from.theta) * (t.subgoal.y - t.from.y) -
-                         std::sin(t.from.theta) * (t.subgoal.x - t.from.x);
+    const double cross =
+        std::cos(t.from.theta) * (t.subgoal.y - t.from.y) - std::sin(t.from.theta) * (t.subgoal.x - t.from.x);
     if (std::abs(cross) > 1e-6) {
       EXPECT_EQ(t.angle > 0.0, cross > 0.0) << i;
     }

@@ -5,13 +5,13 @@
 #define SGRL_SGRL_H
 
 #if defined(_WIN32)
-#  if defined(SGRL_PLUGIN_BUILDING)
-#    define SGRL_API __declspec(dllexport)
-#  else
-#    define SGRL_API __declspec(dllimport)
-#  endif
+#if defined(SGRL_PLUGIN_BUILDING)
+#define SGRL_API __declspec(dllexport)
 #else
-#  define SGRL_API __attribute__((visibility("default")))
+#define SGRL_API __declspec(dllimport)
+#endif
+#else
+#define SGRL_API __attribute__((visibility("default")))
 #endif
 
 #ifdef __cplusplus

@@ -20,8 +20,7 @@ namespace sgrl {
 enum class Action : std::uint8_t { Forward = 0, Left = 1, Right = 2 };
 
 inline constexpr int kActionCount = 3;
-inline constexpr std::array<Action, kActionCount> kAllActions{Action::Forward, Action::Left,
-                                                               Action::Right};
+inline constexpr std::array<Action, kActionCount> kAllActions{Action::Forward, Action::Left, Action::Right};
 
 /// The action's index in Q-weight blocks and stored policies: 0, 1 or 2.
 constexpr int actionIndex(Action action) { return static_cast<int>(action); }

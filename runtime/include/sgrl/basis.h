@@ -71,9 +71,9 @@ Result<ExtraFeature> parseExtraFeature(const std::string& name);
 /// Everything needed to rebuild a state basis (stored in policy files).
 struct BasisSpec {
   BasisKind kind = BasisKind::Polynomial;
-  int order = 1;                            ///< max total degree, 0..kMaxOrder
-  std::vector<InputNormalisation> inputs;   ///< one per raw input, 1..kMaxInputs
-  std::vector<ExtraFeature> extras;         ///< appended after the monomials, each at most once
+  int order = 1;                           ///< max total degree, 0..kMaxOrder
+  std::vector<InputNormalisation> inputs;  ///< one per raw input, 1..kMaxInputs
+  std::vector<ExtraFeature> extras;        ///< appended after the monomials, each at most once
   friend bool operator==(const BasisSpec& a, const BasisSpec& b) {
     return a.kind == b.kind && a.order == b.order && a.inputs == b.inputs && a.extras == b.extras;
   }
@@ -113,8 +113,8 @@ class Basis {
   /// phi(s, a) in the block layout: out.size() == actionCount * k, block index a in
   /// [0, actionCount) (actionIndex() of an Action for the navigation policies; the LSPI
   /// tools also fit other action sets).
-  void evaluateStateAction(Span<const double> raw, std::optional<Action> previousAction, int action,
-                           int actionCount, Span<double> out) const;
+  void evaluateStateAction(Span<const double> raw, std::optional<Action> previousAction, int action, int actionCount,
+                           Span<double> out) const;
 
  private:
   BasisSpec spec_;

@@ -91,8 +91,9 @@ class DistanceMap {
 
   Grid grid_;
   bool outsideIsBlocked_ = true;
-  std::vector<std::int32_t> squared_;         ///< exact squared distance, cells^2
-  std::vector<std::int16_t> columnDistance_;  ///< distance to nearest blocked cell in the same column (int16 halves memory traffic)
+  std::vector<std::int32_t> squared_;  ///< exact squared distance, cells^2
+  std::vector<std::int16_t>
+      columnDistance_;  ///< distance to nearest blocked cell in the same column (int16 halves memory traffic)
   DistanceUpdateStats stats_;
   mutable double maxDistanceCache_ = -1.0;  ///< < 0: not computed since the last change
 

@@ -71,9 +71,7 @@ class Grid {
   std::size_t blockedCount() const;
 
   /// World position of the centre of cell (x, y).
-  Vec2 cellCenter(int x, int y) const {
-    return {origin_.x + (x + 0.5) * cellSize_, origin_.y + (y + 0.5) * cellSize_};
-  }
+  Vec2 cellCenter(int x, int y) const { return {origin_.x + (x + 0.5) * cellSize_, origin_.y + (y + 0.5) * cellSize_}; }
   /// The cell containing world point p (may be out of bounds; check inBounds).
   Cell worldToCell(Vec2 p) const;
   /// Width and height of the map in world units.

@@ -60,8 +60,8 @@ struct LocalDecision {
 
 struct LocalStep {
   LocalDecision decision;
-  RobotPose from;        ///< pose before the decision
-  RobotPose to;          ///< pose after it (the collision pose if it collided)
+  RobotPose from;  ///< pose before the decision
+  RobotPose to;    ///< pose after it (the collision pose if it collided)
   bool collided = false;
   bool arrived = false;  ///< the final goal was reached by this step
 };
@@ -73,9 +73,8 @@ class LocalPlanner {
   /// naming the part and the fix: robot or arbitration settings invalid (their
   /// validate()); sa not an SA policy (or empty); oa not an OA policy, or its basis
   /// inputs' scale (the D_max it was trained with) differs from sensors.settings().range.
-  static Result<LocalPlanner> create(const PhysicsScene& scene, const RangeSensors& sensors,
-                                     const RobotSettings& robot, const Policy& sa, const Policy* oa,
-                                     std::vector<Vec2> subgoals, RobotPose start,
+  static Result<LocalPlanner> create(const PhysicsScene& scene, const RangeSensors& sensors, const RobotSettings& robot,
+                                     const Policy& sa, const Policy* oa, std::vector<Vec2> subgoals, RobotPose start,
                                      const ArbitrationSettings& arbitration = {}, BodyId self = {});
 
   /// The decision the planner would take now (no state change).
@@ -99,9 +98,9 @@ class LocalPlanner {
 
  private:
   // The parts were checked by create().
-  LocalPlanner(const PhysicsScene& scene, const RangeSensors& sensors, const RobotSettings& robot,
-               const Policy& sa, const Policy* oa, std::vector<Vec2> subgoals, RobotPose start,
-               const ArbitrationSettings& arbitration, BodyId self);
+  LocalPlanner(const PhysicsScene& scene, const RangeSensors& sensors, const RobotSettings& robot, const Policy& sa,
+               const Policy* oa, std::vector<Vec2> subgoals, RobotPose start, const ArbitrationSettings& arbitration,
+               BodyId self);
   void passReachedSubgoals();
 
   const PhysicsScene& scene_;

@@ -85,9 +85,9 @@ inline bool subgoalReached(double distance, bool isFinalGoal, const ArbitrationS
 // ---------------------------------------------------------------------------- SA
 
 struct SaSettings {
-  double distanceNorm = 10.0;                            ///< d_norm, world units, > 0
-  double goalTolerance = 1.5;                            ///< d_n: reward +goalReward when d_g < d_n; world units
-  double goalReward = 10.0;                              ///< reward on reaching the goal
+  double distanceNorm = 10.0;  ///< d_norm, world units, > 0
+  double goalTolerance = 1.5;  ///< d_n: reward +goalReward when d_g < d_n; world units
+  double goalReward = 10.0;    ///< reward on reaching the goal
   /// |a_g| above this: subgoal behind, reward -a~; radians. pi / 2, the digits written
   /// out for C++17 consumers (equal to std::numbers::pi / 2, checked in mdp.cpp).
   double behindThreshold = 3.141592653589793238462643383279502884 / 2.0;
@@ -117,14 +117,14 @@ const char* oaRewardKindName(OaRewardKind kind);
 Result<OaRewardKind> parseOaRewardKind(const std::string& name);
 
 struct OaSettings {
-  OaRewardKind reward = OaRewardKind::Concise; ///< default (conventions 7.4): concise plus penalty
-  bool actionChangePenalty = true;             ///< add -penalty when the action differs from the previous one
-  double penalty = 0.1;                        ///< size of the action-change penalty (>= 0); paper: 0.2
-  bool previousActionFeatures = true;          ///< basis appends "previous was left/right" (86 terms)
-  double collisionReward = -4.0;               ///< concise reward on collision, and Table 2 row 1
-  double comparativeScale = 0.9;               ///< P of Table 2
-  double brakeDistance = 0.5;                  ///< D_ur of Table 2, world units (D_sa: ArbitrationSettings)
-  double tieTolerance = 1e-9;                  ///< readings closer than this count as equal (Table 2 rows 3-4)
+  OaRewardKind reward = OaRewardKind::Concise;  ///< default (conventions 7.4): concise plus penalty
+  bool actionChangePenalty = true;              ///< add -penalty when the action differs from the previous one
+  double penalty = 0.1;                         ///< size of the action-change penalty (>= 0); paper: 0.2
+  bool previousActionFeatures = true;           ///< basis appends "previous was left/right" (86 terms)
+  double collisionReward = -4.0;                ///< concise reward on collision, and Table 2 row 1
+  double comparativeScale = 0.9;                ///< P of Table 2
+  double brakeDistance = 0.5;                   ///< D_ur of Table 2, world units (D_sa: ArbitrationSettings)
+  double tieTolerance = 1e-9;                   ///< readings closer than this count as equal (Table 2 rows 3-4)
 
   /// The default variant (conventions 7.5): previous-action features on, penalty 0.1.
   static OaSettings defaults(OaRewardKind reward = OaRewardKind::Concise);

@@ -82,12 +82,12 @@ struct NavSectionInfo {
 
 /// What NavAsset::build turns into an asset.
 struct NavAssetInput {
-  Grid grid;                   ///< the map, after down-sampling; cell size and origin in world units
-  AlertSettings alert;         ///< robot radius and safety distance, world units
+  Grid grid;            ///< the map, after down-sampling; cell size and origin in world units
+  AlertSettings alert;  ///< robot radius and safety distance, world units
   NavGraphKind graphKind = NavGraphKind::Hierarchy;
   SubgoalHierarchySettings hierarchy;  ///< used when graphKind is Hierarchy
-  NavPolicy sa;                ///< subgoal-approaching policy (2 inputs)
-  NavPolicy oa;                ///< obstacle-avoiding policy (6 inputs)
+  NavPolicy sa;                        ///< subgoal-approaching policy (2 inputs)
+  NavPolicy oa;                        ///< obstacle-avoiding policy (6 inputs)
   std::vector<NavTextField> bakeInfo;  ///< settings and provenance, stored as given (keep it free of time stamps)
 };
 

@@ -105,7 +105,7 @@ struct RayHit {
   Vec2 point{};           ///< world position of the hit
   Vec2 normal{};          ///< unit surface normal at the hit
   BodyKind kind = BodyKind::Map;
-  BodyId body{};          ///< null for Map and Boundary
+  BodyId body{};  ///< null for Map and Boundary
 };
 
 /// What a disk touched (the first overlapping fixture found; Box2D tree order).
@@ -176,8 +176,7 @@ class PhysicsScene {
   double rayDistance(Vec2 from, Vec2 direction, double maxDistance, BodyId ignore = {}) const;
   /// rayDistance for many unit directions from one origin: distances[i] for
   /// directions[i] (the spans must have equal sizes).
-  void castFan(Vec2 from, Span<const Vec2> directions, double maxDistance, BodyId ignore,
-               Span<double> distances,
+  void castFan(Vec2 from, Span<const Vec2> directions, double maxDistance, BodyId ignore, Span<double> distances,
                FanCastMethod method = FanCastMethod::LocalCandidates) const;
   /// True when the open disk (centre, radius > 0) overlaps map geometry, the boundary,
   /// an obstacle or an agent other than `ignore`. Touching (distance == radius) is not

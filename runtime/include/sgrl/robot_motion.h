@@ -27,16 +27,15 @@
 namespace sgrl {
 
 struct DecisionResult {
-  RobotPose pose;               ///< after the last substep run
-  int substepsRun = 0;          ///< 1..settings.substepCount()
-  int collisionSubstep = 0;     ///< 1-based substep of the first collision; 0 = none
+  RobotPose pose;                      ///< after the last substep run
+  int substepsRun = 0;                 ///< 1..settings.substepCount()
+  int collisionSubstep = 0;            ///< 1-based substep of the first collision; 0 = none
   std::optional<DiskContact> contact;  ///< what the disk hit, when it collided
   bool collided() const { return collisionSubstep != 0; }
 };
 
 /// True when the robot's disk at pose overlaps anything but `self`.
-bool robotCollides(const PhysicsScene& scene, const RobotPose& pose, const RobotSettings& settings,
-                   BodyId self = {});
+bool robotCollides(const PhysicsScene& scene, const RobotPose& pose, const RobotSettings& settings, BodyId self = {});
 
 /// Holds action for one decision interval, checking collisions after every substep.
 DecisionResult runDecision(const PhysicsScene& scene, const RobotPose& start, Action action,

@@ -36,7 +36,7 @@ class SubgoalClearance {
  public:
   static constexpr std::uint32_t kFreeCell = 0xFFFFFFFFu;     ///< code of a free non-subgoal cell
   static constexpr std::uint32_t kBlockedCell = 0xFFFFFFFEu;  ///< code of a blocked cell
-  static constexpr int kMaxSide = 65535;                       ///< largest width/height (uint16 clearances)
+  static constexpr int kMaxSide = 65535;                      ///< largest width/height (uint16 clearances)
 
   SubgoalClearance() = default;
   /// Identifies the subgoals of grid (ids in row-major order from the bottom-left)

@@ -104,9 +104,9 @@ class RepairableSubgoalGraph {
   std::size_t directedEdges_ = 0;
   RepairStats stats_;
   // Repair scratch.
-  std::vector<std::uint32_t> regionStamp_;        // per cell: collected in this repair
-  std::vector<std::uint32_t> walkStamp_;          // per cell and diagonal (4 per cell)
-  std::vector<std::uint32_t> rescanStamp_;        // per slot
+  std::vector<std::uint32_t> regionStamp_;  // per cell: collected in this repair
+  std::vector<std::uint32_t> walkStamp_;    // per cell and diagonal (4 per cell)
+  std::vector<std::uint32_t> rescanStamp_;  // per slot
   std::vector<std::uint32_t> rescan_;
   std::uint32_t repairStamp_ = 0;
 };

@@ -142,7 +142,7 @@ class SubgoalHierarchy {
   }
 
  private:
-  friend class NavGraphCodec;  // writes and reads the arrays of a baked asset (runtime/src/asset)
+  friend class NavGraphCodec;                   // writes and reads the arrays of a baked asset (runtime/src/asset)
   friend struct detail::SubgoalHierarchyQuery;  // the query (runtime/src/subgoal/subgoal_hierarchy_query.h)
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   /// An edge from a node to a node of higher rank.
@@ -167,7 +167,7 @@ class SubgoalHierarchy {
   std::vector<std::uint32_t> subgoalOfNode_;  // per node (rank order)
   std::vector<std::uint32_t> upOffsets_;      // nodeCount() + 1 entries into up_
   std::vector<UpEdge> up_;
-  std::vector<std::uint32_t> lowEnd_;         // per upward edge: its lower node
+  std::vector<std::uint32_t> lowEnd_;  // per upward edge: its lower node
   std::size_t shortcutCount_ = 0;
   // Distance table over the global subgoals (nodes in subgoal id order), row-major by
   // the node a route starts from: its length and the slot, among the start node's global

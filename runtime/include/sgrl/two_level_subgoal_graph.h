@@ -112,7 +112,7 @@ class TwoLevelSubgoalGraph {
  private:
   friend class NavGraphCodec;  // writes and reads the arrays of a baked asset (runtime/src/asset)
   friend class TwoLevelBuilder;
-  friend class SubgoalHierarchy;  // builds its contraction hierarchy on the global level
+  friend class SubgoalHierarchy;                // builds its contraction hierarchy on the global level
   friend struct detail::TwoLevelQuery;          // the query's steps (runtime/src/subgoal/two_level_query.h)
   friend struct detail::SubgoalHierarchyQuery;  // the hierarchy's query reads the levels
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
@@ -127,18 +127,18 @@ class TwoLevelSubgoalGraph {
 
   Grid grid_;
   SubgoalClearance clearance_;
-  std::vector<Cell> cells_;                    // subgoal cells by id
-  std::vector<std::uint8_t> global_;           // 1 = global
-  std::vector<std::uint32_t> offsets_;         // subgoalCount() + 1 entries into edges_
-  std::vector<std::uint32_t> globalEnds_;      // per subgoal: end of its global neighbours
-  std::vector<Edge> edges_;                    // CSR, both directions of every edge
+  std::vector<Cell> cells_;                // subgoal cells by id
+  std::vector<std::uint8_t> global_;       // 1 = global
+  std::vector<std::uint32_t> offsets_;     // subgoalCount() + 1 entries into edges_
+  std::vector<std::uint32_t> globalEnds_;  // per subgoal: end of its global neighbours
+  std::vector<Edge> edges_;                // CSR, both directions of every edge
   /// Per directed edge a -> b added through midpoint v: the edges a -> v and v -> b
   /// (either may itself be added); kNone for an edge of the simple graph.
   struct Split {
     std::uint32_t first;
     std::uint32_t second;
   };
-  std::vector<Split> splits_;                  // one per entry of edges_
+  std::vector<Split> splits_;  // one per entry of edges_
   std::size_t globalCount_ = 0;
   std::size_t globalEdgeCount_ = 0;
   std::size_t addedEdgeCount_ = 0;

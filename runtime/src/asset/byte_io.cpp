@@ -134,8 +134,9 @@ void ByteReader::readElements(void* out, std::size_t count, std::size_t elementS
 bool ByteReader::expectEnd() {
   if (failed()) return false;
   if (remaining() != 0)
-    return fail("(end)", std::to_string(remaining()) + " bytes follow the last field (the layout does not match "
-                         "this format version)");
+    return fail("(end)", std::to_string(remaining()) +
+                             " bytes follow the last field (the layout does not match "
+                             "this format version)");
   return true;
 }
 

@@ -35,8 +35,10 @@ template <class Variant, class Count>
 std::size_t countOf(const Variant& graph, Count count) {
   return std::visit(
       [&](const auto& held) -> std::size_t {
-        if constexpr (std::is_same_v<std::decay_t<decltype(held)>, std::monostate>) return 0;
-        else return count(held);
+        if constexpr (std::is_same_v<std::decay_t<decltype(held)>, std::monostate>)
+          return 0;
+        else
+          return count(held);
       },
       graph);
 }
@@ -93,14 +95,15 @@ Result<NavAsset> NavAsset::build(NavAssetInput input, const std::function<void(N
   asset.planning_ = sgrl::planningGrid(asset.distanceMap_, asset.alert_);
   if (asset.planning_.blockedCount() == asset.planning_.cellCount())
     return Error{"robot radius " + describeNumber(asset.alert_.robotRadius) + " + safety distance " +
-                 describeNumber(asset.alert_.safetyDistance) + " leaves no free cell on the map (its largest distance " +
-                 "to an obstacle is " + describeNumber(asset.distanceMap_.maxDistance()) +
+                 describeNumber(asset.alert_.safetyDistance) +
+                 " leaves no free cell on the map (its largest distance " + "to an obstacle is " +
+                 describeNumber(asset.distanceMap_.maxDistance()) +
                  " world units); use a smaller radius or safety distance, or finer cells"};
   report(NavBuildStage::Graph);
-  Status built = input.graphKind == NavGraphKind::Simple     ? buildGraph<SubgoalGraph>(asset.graph_, asset.planning_)
-                 : input.graphKind == NavGraphKind::TwoLevel ? buildGraph<TwoLevelSubgoalGraph>(asset.graph_, asset.planning_)
-                                                            : buildGraph<SubgoalHierarchy>(asset.graph_, asset.planning_,
-                                                                                           input.hierarchy);
+  Status built = input.graphKind == NavGraphKind::Simple ? buildGraph<SubgoalGraph>(asset.graph_, asset.planning_)
+                 : input.graphKind == NavGraphKind::TwoLevel
+                     ? buildGraph<TwoLevelSubgoalGraph>(asset.graph_, asset.planning_)
+                     : buildGraph<SubgoalHierarchy>(asset.graph_, asset.planning_, input.hierarchy);
   if (!built) return built.error();
   asset.sa_ = std::move(input.sa);
   asset.oa_ = std::move(input.oa);
@@ -133,7 +136,8 @@ std::string NavAsset::graphDescription() const {
 PathStatus NavAsset::findPath(Cell start, Cell goal, NavQueryWorkspace& workspace, GridPath& out,
                               int snapRadius) const {
   if (const SubgoalGraph* g = simpleGraph()) return g->findPath(start, goal, workspace.simple, out, snapRadius);
-  if (const TwoLevelSubgoalGraph* g = twoLevelGraph()) return g->findPath(start, goal, workspace.twoLevel, out, snapRadius);
+  if (const TwoLevelSubgoalGraph* g = twoLevelGraph())
+    return g->findPath(start, goal, workspace.twoLevel, out, snapRadius);
   if (const SubgoalHierarchy* g = hierarchy()) return g->findPath(start, goal, workspace.hierarchy, out, snapRadius);
   out = GridPath{};
   return out.status = PathStatus::Unreachable;
@@ -212,8 +216,9 @@ class NavAssetReader {
     const asset::ParsedSection* twoLevel = find("TLSG");
     const asset::ParsedSection* hierarchy = find("SGHI");
     if ((simple != nullptr) == (twoLevel != nullptr) || (hierarchy && !twoLevel))
-      return Error{source + ": the asset must hold one graph: section SSGR, TLSG, or TLSG with SGHI; bake the level again "
-                           "with sgrl bake",
+      return Error{source +
+                       ": the asset must hold one graph: section SSGR, TLSG, or TLSG with SGHI; bake the level again "
+                       "with sgrl bake",
                    ErrorCode::BadAsset};
 
     // Sections in dependency order; every decoder checks its fields against the ones before.
@@ -272,7 +277,8 @@ class NavAssetReader {
 };
 
 Result<NavAsset> NavAsset::load(const std::uint8_t* data, std::size_t size, const std::string& source) {
-  if (data == nullptr && size != 0) return Error{source + ": no bytes were given (data is null)", ErrorCode::BadArgument};
+  if (data == nullptr && size != 0)
+    return Error{source + ": no bytes were given (data is null)", ErrorCode::BadArgument};
   static constexpr std::uint8_t kEmpty = 0;
   return NavAssetReader::read(data ? data : &kEmpty, size, source);
 }
@@ -286,14 +292,16 @@ Result<NavAsset> NavAsset::loadFile(const std::string& path) {
     return Error{"cannot read the level asset '" + path + "': it is not a regular file (a folder?); give the .nav file",
                  ErrorCode::Io};
   std::ifstream file(path, std::ios::binary | std::ios::ate);
-  if (!file) return Error{"cannot open the level asset '" + path + "' (check the path and its read permission)", ErrorCode::Io};
+  if (!file)
+    return Error{"cannot open the level asset '" + path + "' (check the path and its read permission)", ErrorCode::Io};
   const std::streamoff end = file.tellg();
   if (end < 0) return Error{"cannot read the level asset '" + path + "' (is it a regular file?)", ErrorCode::Io};
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(end));
   file.seekg(0);
   if (!bytes.empty() && !file.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
-    return Error{"cannot read the level asset '" + path + "' (read failed after " + std::to_string(file.gcount()) + " bytes)",
-                 ErrorCode::Io};
+    return Error{
+        "cannot read the level asset '" + path + "' (read failed after " + std::to_string(file.gcount()) + " bytes)",
+        ErrorCode::Io};
   return load(bytes.data(), bytes.size(), path);
 }
 

@@ -11,7 +11,9 @@
 namespace sgrl::asset {
 namespace {
 
-std::size_t alignUp(std::size_t value, std::size_t alignment) { return (value + alignment - 1) / alignment * alignment; }
+std::size_t alignUp(std::size_t value, std::size_t alignment) {
+  return (value + alignment - 1) / alignment * alignment;
+}
 
 // zlib's lengths are 32-bit on some platforms: feed it in chunks.
 std::uint32_t crcUpdate(std::uint32_t crc, const std::uint8_t* data, std::size_t size) {
@@ -63,8 +65,8 @@ std::vector<std::uint8_t> assembleFile(const std::vector<SectionBytes>& sections
   header.u64(end);
   header.u32(static_cast<std::uint32_t>(sections.size()));
   header.u32(static_cast<std::uint32_t>(kHeaderSize));  // section table offset
-  header.u32(0);                                          // file CRC, filled in below
-  header.u32(0);                                          // flags
+  header.u32(0);                                        // file CRC, filled in below
+  header.u32(0);                                        // flags
   header.padTo(kHeaderSize);
   for (std::size_t i = 0; i < sections.size(); ++i) {
     const SectionBytes& section = sections[i];
@@ -79,9 +81,11 @@ std::vector<std::uint8_t> assembleFile(const std::vector<SectionBytes>& sections
   std::vector<std::uint8_t> file = std::move(header.bytes());
   file.resize(end, 0);
   for (std::size_t i = 0; i < sections.size(); ++i)
-    if (!sections[i].bytes.empty()) std::memcpy(file.data() + offsets[i], sections[i].bytes.data(), sections[i].bytes.size());
+    if (!sections[i].bytes.empty())
+      std::memcpy(file.data() + offsets[i], sections[i].bytes.data(), sections[i].bytes.size());
   const std::uint32_t crc = crc32Of(file.data(), file.size());  // the CRC field is still zero
-  for (int i = 0; i < 4; ++i) file[kFileCrcOffset + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(crc >> (8 * i));
+  for (int i = 0; i < 4; ++i)
+    file[kFileCrcOffset + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(crc >> (8 * i));
   return file;
 }
 
@@ -90,13 +94,15 @@ Result<ParsedContainer> parseContainer(const std::uint8_t* data, std::size_t siz
   if (size < kHeaderSize) {
     if (size >= 4 && std::memcmp(data, kMagic, 4) != 0)
       return error("not a .nav asset (it does not start with the .nav magic bytes); bake one with sgrl bake");
-    return error("is " + std::to_string(size) + " bytes, shorter than the 64-byte .nav header (the file is truncated); " +
-                 kRebake);
+    return error("is " + std::to_string(size) +
+                 " bytes, shorter than the 64-byte .nav header (the file is truncated); " + kRebake);
   }
   if (std::memcmp(data, kMagic, sizeof kMagic) != 0) {
     if (std::memcmp(data + 1, kMagic + 1, 3) == 0)
-      return error("the header's magic bytes are damaged (line-end or text-mode conversion?); copy the file as binary "
-                   "or " + std::string(kRebake));
+      return error(
+          "the header's magic bytes are damaged (line-end or text-mode conversion?); copy the file as binary "
+          "or " +
+          std::string(kRebake));
     return error("not a .nav asset (it does not start with the .nav magic bytes); bake one with sgrl bake");
   }
   ByteReader header(data + sizeof kMagic, kHeaderSize - sizeof kMagic, source + ": header");
@@ -109,21 +115,25 @@ Result<ParsedContainer> parseContainer(const std::uint8_t* data, std::size_t siz
   const std::uint32_t fileCrc = header.u32("file_crc32");
   const std::uint32_t flags = header.u32("flags");
   if (parsed.version == 0 || parsed.version > NavAsset::kFormatVersion)
-    return error("header field 'version' is " + std::to_string(parsed.version) + "; this runtime reads format versions 1.." +
-                 std::to_string(NavAsset::kFormatVersion) +
-                 (parsed.version > NavAsset::kFormatVersion ? " (the asset was baked by a newer sgrl): update the runtime or bake it with this sgrl's tools"
-                                                            : ": " + std::string(kRebake)));
+    return error("header field 'version' is " + std::to_string(parsed.version) +
+                 "; this runtime reads format versions 1.." + std::to_string(NavAsset::kFormatVersion) +
+                 (parsed.version > NavAsset::kFormatVersion
+                      ? " (the asset was baked by a newer sgrl): update the runtime or bake it with this sgrl's tools"
+                      : ": " + std::string(kRebake)));
   if (headerSize != kHeaderSize || tableOffset != kHeaderSize)
     return error("header fields 'header_size' / 'section_table_offset' are " + std::to_string(headerSize) + " / " +
                  std::to_string(tableOffset) + ", expected 64 / 64 in version 1 (the file is damaged); " + kRebake);
   if (fileSize != size)
     return error("header field 'file_size' says " + std::to_string(fileSize) + " bytes but the file has " +
-                 std::to_string(size) + (fileSize > size ? " (the file is truncated); " : " (bytes were added or the file is damaged); ") +
+                 std::to_string(size) +
+                 (fileSize > size ? " (the file is truncated); " : " (bytes were added or the file is damaged); ") +
                  kRebake);
   if (flags != 0)
-    return error("header field 'flags' is " + hex32(flags) + "; version 1 defines none (the file is damaged); " + kRebake);
+    return error("header field 'flags' is " + hex32(flags) + "; version 1 defines none (the file is damaged); " +
+                 kRebake);
   for (std::size_t i = 40; i < kHeaderSize; ++i)
-    if (data[i] != 0) return error("the header's reserved bytes are not zero (the file is damaged); " + std::string(kRebake));
+    if (data[i] != 0)
+      return error("the header's reserved bytes are not zero (the file is damaged); " + std::string(kRebake));
   if (sectionCount == 0 || sectionCount > kMaxSections)
     return error("header field 'section_count' is " + std::to_string(sectionCount) + ", expected 1.." +
                  std::to_string(kMaxSections) + " (the file is damaged); " + kRebake);

@@ -64,8 +64,9 @@ bool NavGraphCodec::readSimple(ByteReader& in, const Grid& planning, SubgoalClea
   for (std::uint32_t id = 0; id < count; ++id)
     for (std::uint32_t e = offsets[id]; e < offsets[id + 1]; ++e)
       if (neighbours[e] >= count || neighbours[e] == id)
-        return in.fail("neighbours", "entry " + number(e) + " of subgoal " + number(id) + " is " + number(neighbours[e]) +
-                                         ", expected another subgoal id below " + number(count));
+        return in.fail("neighbours", "entry " + number(e) + " of subgoal " + number(id) + " is " +
+                                         number(neighbours[e]) + ", expected another subgoal id below " +
+                                         number(count));
   if (!in.expectEnd()) return false;
   out.grid_ = planning;
   out.clearance_ = std::move(clearance);
@@ -105,7 +106,8 @@ bool NavGraphCodec::readTwoLevel(ByteReader& in, const Grid& planning, SubgoalCl
   if (!in.expectEnd() || !checkOffsets(in, "offsets", offsets, targets.size())) return false;
   if (targets.size() >= kNone) return in.fail("edge_targets", "holds more edges than 32-bit indices address");
   for (std::uint32_t id = 0; id < n; ++id)
-    if (global[id] > 1) return in.fail("global", "entry " + number(id) + " is " + number(global[id]) + ", expected 0 or 1");
+    if (global[id] > 1)
+      return in.fail("global", "entry " + number(id) + " is " + number(global[id]) + ", expected 0 or 1");
 
   // Each subgoal's list: global neighbours, then local ones, each group by increasing id
   // (findEdge searches the groups by bisection). The edge records (target and its cell)
@@ -121,8 +123,8 @@ bool NavGraphCodec::readTwoLevel(ByteReader& in, const Grid& planning, SubgoalCl
       if (b >= n || b == a || (global[b] != 0) != wantGlobal ||
           (e != offsets[a] && e != globalEnds[a] && targets[e - 1] >= b))
         return in.fail("edge_targets", "entry " + number(e) + " (of subgoal " + number(a) + ") is " + number(b) +
-                                           ", expected another subgoal id below " + number(n) +
-                                           " in the sorted " + (wantGlobal ? "global" : "local") + " group");
+                                           ", expected another subgoal id below " + number(n) + " in the sorted " +
+                                           (wantGlobal ? "global" : "local") + " group");
       edgeRecords[e] = {b, static_cast<std::uint16_t>(cells[b].x), static_cast<std::uint16_t>(cells[b].y)};
     }
   }
@@ -201,14 +203,14 @@ bool NavGraphCodec::readHierarchy(ByteReader& in, TwoLevelSubgoalGraph twoLevel,
   std::vector<std::uint32_t> subgoalOfNode, upOffsets, target, midpoint, first, second;
   std::vector<double> length, tableDistance;
   std::vector<std::uint16_t> tableFirstSlot;
-  if (!in.array("subgoal_of_node", subgoalOfNode) ||
-      !in.array("up_offsets", upOffsets) || !in.array("up_target", target))
+  if (!in.array("subgoal_of_node", subgoalOfNode) || !in.array("up_offsets", upOffsets) ||
+      !in.array("up_target", target))
     return false;
   const std::uint64_t ups = target.size();
   if (!in.array("up_midpoint", midpoint, ups) || !in.array("up_first", first, ups) ||
       !in.array("up_second", second, ups) || !in.array("up_length", length, ups) ||
-      !in.array("table_distance", tableDistance) || !in.array("table_first_slot", tableFirstSlot, tableDistance.size()) ||
-      !in.expectEnd())
+      !in.array("table_distance", tableDistance) ||
+      !in.array("table_first_slot", tableFirstSlot, tableDistance.size()) || !in.expectEnd())
     return false;
 
   const TwoLevelSubgoalGraph& tl = twoLevel;
@@ -230,10 +232,11 @@ bool NavGraphCodec::readHierarchy(ByteReader& in, TwoLevelSubgoalGraph twoLevel,
         expected.push_back(id);
       }
     if (subgoalOfNode != expected)
-      return in.fail("subgoal_of_node", "is not the list of global subgoals in id order (graph and table do not match)");
+      return in.fail("subgoal_of_node",
+                     "is not the list of global subgoals in id order (graph and table do not match)");
     if (nodes >= SubgoalHierarchy::kNoSlot || tableDistance.size() != nodes * nodes)
-      return in.fail("table_distance", "holds " + number(tableDistance.size()) + " entries, expected " +
-                                           number(nodes) + " x " + number(nodes));
+      return in.fail("table_distance", "holds " + number(tableDistance.size()) + " entries, expected " + number(nodes) +
+                                           " x " + number(nodes));
     if (!upOffsets.empty() || ups != 0) return in.fail("up_offsets", "a distance table stores no upward edges");
     // Following first edges from u toward t must reach t: each step lowers the table's
     // distance by the step's length (at least one cell), so it ends.
@@ -249,7 +252,8 @@ bool NavGraphCodec::readHierarchy(ByteReader& in, TwoLevelSubgoalGraph twoLevel,
           return in.fail(field, "entry (" + number(u) + ", " + number(t) + ") " + problem);
         };
         if (u == t) {
-          if (d != 0.0 || slot != SubgoalHierarchy::kNoSlot) return bad("table_distance", "must be 0 with no first edge");
+          if (d != 0.0 || slot != SubgoalHierarchy::kNoSlot)
+            return bad("table_distance", "must be 0 with no first edge");
           continue;
         }
         if (std::isnan(d) || d < 1.0) return bad("table_distance", "is not a length of at least 1 cell");
@@ -286,7 +290,8 @@ bool NavGraphCodec::readHierarchy(ByteReader& in, TwoLevelSubgoalGraph twoLevel,
       for (std::uint32_t e = upOffsets[low]; e < upOffsets[low + 1]; ++e) {
         const std::uint32_t high = target[e];
         const auto bad = [&](const char* field, const char* problem) {
-          return in.fail(field, "upward edge " + number(e) + " (node " + number(low) + " -> " + number(high) + ") " + problem);
+          return in.fail(field,
+                         "upward edge " + number(e) + " (node " + number(low) + " -> " + number(high) + ") " + problem);
         };
         if (high >= nodes || high <= low) return bad("up_target", "must lead to a higher-ranked node");
         if (!std::isfinite(length[e]) || length[e] < 1.0) return bad("up_length", "is not a length of at least 1 cell");
@@ -312,7 +317,8 @@ bool NavGraphCodec::readHierarchy(ByteReader& in, TwoLevelSubgoalGraph twoLevel,
       }
     if (!tableDistance.empty()) return in.fail("table_distance", "a contraction hierarchy stores no distance table");
   } else {
-    return in.fail("search", "is " + number(searchCode) + ", expected 1 (hierarchy), 2 (two-level) or 3 (distance table)");
+    return in.fail("search",
+                   "is " + number(searchCode) + ", expected 1 (hierarchy), 2 (two-level) or 3 (distance table)");
   }
 
   SubgoalHierarchy& h = out;

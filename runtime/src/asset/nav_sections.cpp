@@ -36,14 +36,17 @@ bool readGrid(ByteReader& in, Grid& out) {
   const double cellSize = in.f64("cell_size"), originX = in.f64("origin_x"), originY = in.f64("origin_y");
   if (in.failed()) return false;
   const std::uint32_t maxSide = static_cast<std::uint32_t>(DistanceMap::kMaxSide);
-  if (width == 0 || width > maxSide) return in.fail("width", std::to_string(width) + " is not 1.." + std::to_string(maxSide) + " cells");
-  if (height == 0 || height > maxSide) return in.fail("height", std::to_string(height) + " is not 1.." + std::to_string(maxSide) + " cells");
-  if (!std::isfinite(cellSize) || cellSize <= 0.0) return in.fail("cell_size", number(cellSize) + " is not a finite size > 0");
+  if (width == 0 || width > maxSide)
+    return in.fail("width", std::to_string(width) + " is not 1.." + std::to_string(maxSide) + " cells");
+  if (height == 0 || height > maxSide)
+    return in.fail("height", std::to_string(height) + " is not 1.." + std::to_string(maxSide) + " cells");
+  if (!std::isfinite(cellSize) || cellSize <= 0.0)
+    return in.fail("cell_size", number(cellSize) + " is not a finite size > 0");
   if (!std::isfinite(originX) || !std::isfinite(originY)) return in.fail("origin_x", "the origin is not finite");
   std::vector<std::uint8_t> cells;
   if (!in.array("cells", cells, std::uint64_t{width} * height) || !in.expectEnd()) return false;
-  Result<Grid> grid = Grid::fromCells(static_cast<int>(width), static_cast<int>(height), cellSize, Vec2{originX, originY},
-                                      std::move(cells));
+  Result<Grid> grid = Grid::fromCells(static_cast<int>(width), static_cast<int>(height), cellSize,
+                                      Vec2{originX, originY}, std::move(cells));
   if (!grid) return in.fail("cells", grid.message());
   out = std::move(*grid);
   return true;
@@ -156,7 +159,8 @@ bool readPolicy(ByteReader& in, MdpKind expected, NavPolicy& out) {
   for (std::uint32_t i = 0; i < extraCount; ++i) {
     const std::uint32_t code = in.u32("extra_feature");
     if (in.failed()) return false;
-    if (code != 1 && code != 2) return in.fail("extra_feature", std::to_string(code) + " is not 1 (previous action left) or 2 (right)");
+    if (code != 1 && code != 2)
+      return in.fail("extra_feature", std::to_string(code) + " is not 1 (previous action left) or 2 (right)");
     spec.extras.push_back(code == 1 ? ExtraFeature::PreviousActionLeft : ExtraFeature::PreviousActionRight);
   }
   const std::uint32_t actionCount = in.u32("action_count");
@@ -165,8 +169,8 @@ bool readPolicy(ByteReader& in, MdpKind expected, NavPolicy& out) {
   NavPolicy policy;
   if (!readTextFields(in, "training", policy.training) || !in.expectEnd()) return false;
   if (actionCount != static_cast<std::uint32_t>(kActionCount))
-    return in.fail("action_count", std::to_string(actionCount) + " is not " + std::to_string(kActionCount) +
-                                       " (forward, left, right)");
+    return in.fail("action_count",
+                   std::to_string(actionCount) + " is not " + std::to_string(kActionCount) + " (forward, left, right)");
   if (Result<Basis> basis = Basis::create(spec); !basis) return in.fail("basis", basis.message());
   Result<Policy> created = Policy::create(expected, std::move(spec), static_cast<int>(actionCount), std::move(weights));
   if (!created) return in.fail("weights", created.message());
@@ -186,7 +190,9 @@ void writeTextFields(ByteWriter& out, const std::vector<NavTextField>& fields) {
 bool readTextFields(ByteReader& in, const char* field, std::vector<NavTextField>& out) {
   const std::uint32_t count = in.u32(field);
   if (in.failed()) return false;
-  if (count > kMaxTextFields) return in.fail(field, std::to_string(count) + " fields, more than the " + std::to_string(kMaxTextFields) + " allowed");
+  if (count > kMaxTextFields)
+    return in.fail(field,
+                   std::to_string(count) + " fields, more than the " + std::to_string(kMaxTextFields) + " allowed");
   std::vector<NavTextField> fields;
   for (std::uint32_t i = 0; i < count; ++i) {
     NavTextField entry;

@@ -26,8 +26,7 @@ bool alertSquared(std::int32_t squared, std::int64_t limit) {
 
 bool isAlertCell(const DistanceMap& map, int x, int y, const AlertSettings& settings) {
   if (!map.grid().inBounds(x, y) || map.grid().blocked(x, y)) return false;
-  return alertSquared(map.squaredCellDistance(x, y),
-                      alertSquaredLimit(settings.threshold(), map.grid().cellSize()));
+  return alertSquared(map.squaredCellDistance(x, y), alertSquaredLimit(settings.threshold(), map.grid().cellSize()));
 }
 
 Grid planningGrid(const DistanceMap& map, const AlertSettings& settings) {
@@ -42,8 +41,7 @@ Grid planningGrid(const DistanceMap& map, const AlertSettings& settings) {
 
 std::size_t alertCellCount(const DistanceMap& map, const AlertSettings& settings) {
   const std::int64_t limit = alertSquaredLimit(settings.threshold(), map.grid().cellSize());
-  return static_cast<std::size_t>(std::count_if(map.squaredCellDistances().begin(),
-                                                map.squaredCellDistances().end(),
+  return static_cast<std::size_t>(std::count_if(map.squaredCellDistances().begin(), map.squaredCellDistances().end(),
                                                 [&](std::int32_t squared) { return alertSquared(squared, limit); }));
 }
 

@@ -61,7 +61,8 @@ constexpr int kChunk = 16;
 // 1, so (blocked - 1) is an all-ones mask on free cells and 0 on blocked ones.
 inline std::int16_t upwardValue(std::uint8_t blocked, std::int16_t below) {
   const std::int32_t up = below + 1;
-  return static_cast<std::int16_t>((up < kNoColumnSite ? up : kNoColumnSite) & (static_cast<std::int32_t>(blocked) - 1));
+  return static_cast<std::int16_t>((up < kNoColumnSite ? up : kNoColumnSite) &
+                                   (static_cast<std::int32_t>(blocked) - 1));
 }
 
 inline std::int16_t downwardValue(std::int16_t own, std::int16_t above) {

@@ -19,8 +19,7 @@ constexpr std::int32_t kNoColumnSite = 32767;
 class ParabolaEnvelope {
  public:
   /// positions/values: caller-owned storage for at least as many parabolas as added.
-  ParabolaEnvelope(std::int32_t* positions, std::int32_t* values)
-      : positions_(positions), values_(values) {}
+  ParabolaEnvelope(std::int32_t* positions, std::int32_t* values) : positions_(positions), values_(values) {}
 
   /// Adds a parabola; positions must be strictly increasing across calls.
   void add(std::int32_t position, std::int32_t value) {

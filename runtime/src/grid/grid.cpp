@@ -17,7 +17,8 @@ Grid::Grid(int width, int height, double cellSize, Vec2 origin)
 }
 
 Result<Grid> Grid::fromCells(int width, int height, double cellSize, Vec2 origin, std::vector<std::uint8_t> cells) {
-  if (width < 0 || height < 0) return Error{"grid size " + std::to_string(width) + " x " + std::to_string(height) + " is negative"};
+  if (width < 0 || height < 0)
+    return Error{"grid size " + std::to_string(width) + " x " + std::to_string(height) + " is negative"};
   if (!std::isfinite(cellSize) || cellSize <= 0.0 || !std::isfinite(origin.x) || !std::isfinite(origin.y))
     return Error{"grid cell size must be finite and > 0 and its origin finite"};
   if (cells.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
@@ -25,7 +26,8 @@ Result<Grid> Grid::fromCells(int width, int height, double cellSize, Vec2 origin
                  std::to_string(cells.size()) + " cell values"};
   for (std::size_t i = 0; i < cells.size(); ++i)
     if (cells[i] > 1)
-      return Error{"grid cell " + std::to_string(i) + " is " + std::to_string(cells[i]) + ", expected 0 (free) or 1 (blocked)"};
+      return Error{"grid cell " + std::to_string(i) + " is " + std::to_string(cells[i]) +
+                   ", expected 0 (free) or 1 (blocked)"};
   Grid grid;
   grid.width_ = width;
   grid.height_ = height;

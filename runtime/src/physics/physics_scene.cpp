@@ -85,8 +85,7 @@ namespace {
 void addBoxFixture(b2Body* body, Vec2 min, Vec2 max) {
   b2PolygonShape box;
   const Vec2 half{(max.x - min.x) / 2, (max.y - min.y) / 2};
-  box.SetAsBox(static_cast<float>(half.x), static_cast<float>(half.y),
-               toB2({min.x + half.x, min.y + half.y}), 0.0f);
+  box.SetAsBox(static_cast<float>(half.x), static_cast<float>(half.y), toB2({min.x + half.x, min.y + half.y}), 0.0f);
   b2FixtureDef def;
   def.shape = &box;
   def.density = 0.0f;
@@ -97,8 +96,7 @@ void addBoxFixture(b2Body* body, Vec2 min, Vec2 max) {
 class ClosestHit final : public b2RayCastCallback {
  public:
   explicit ClosestHit(const b2Body* ignore) : ignore_(ignore) {}
-  float ReportFixture(b2Fixture* fixture, const b2Vec2& point, const b2Vec2& normal,
-                      float fraction) override {
+  float ReportFixture(b2Fixture* fixture, const b2Vec2& point, const b2Vec2& normal, float fraction) override {
     if (fixture->GetBody() == ignore_) return -1.0f;
     fixture_ = fixture;
     point_ = point;
@@ -165,8 +163,7 @@ class CandidateCollector final : public b2QueryCallback {
 // Stops at the first fixture the open disk overlaps (exact GJK, no polygon skin).
 class DiskOverlapFinder final : public b2QueryCallback {
  public:
-  DiskOverlapFinder(b2Vec2 centre, float radius, const b2Body* ignore)
-      : radius_(radius), ignore_(ignore) {
+  DiskOverlapFinder(b2Vec2 centre, float radius, const b2Body* ignore) : radius_(radius), ignore_(ignore) {
     point_.m_p = centre;
     point_.m_radius = 0.0f;
     pointProxy_.Set(&point_, 0);
@@ -257,7 +254,9 @@ PhysicsScene::~PhysicsScene() = default;
 PhysicsScene::PhysicsScene(PhysicsScene&&) noexcept = default;
 PhysicsScene& PhysicsScene::operator=(PhysicsScene&&) noexcept = default;
 
-std::size_t PhysicsScene::broadPhaseShapeCount() const { return static_cast<std::size_t>(impl_->world->GetProxyCount()); }
+std::size_t PhysicsScene::broadPhaseShapeCount() const {
+  return static_cast<std::size_t>(impl_->world->GetProxyCount());
+}
 
 const PhysicsScene::Slot* PhysicsScene::liveSlot(BodyId body) const {
   if (body.isNull() || body.index1 > impl_->slots.size()) return nullptr;

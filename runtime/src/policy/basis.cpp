@@ -13,8 +13,7 @@ namespace {
 
 // Appends every exponent tuple of total degree `remaining` over variables [var, n),
 // larger exponents of earlier variables first (descending lexicographic order).
-void appendDegree(int n, int var, int remaining, std::vector<int>& prefix,
-                  std::vector<std::vector<int>>& out) {
+void appendDegree(int n, int var, int remaining, std::vector<int>& prefix, std::vector<std::vector<int>>& out) {
   if (var == n - 1) {
     prefix[var] = remaining;
     out.push_back(prefix);
@@ -83,8 +82,7 @@ Result<Basis> Basis::create(BasisSpec spec) {
     return Error{"basis needs 1.." + std::to_string(kMaxInputs) + " inputs, got " + std::to_string(n)};
   }
   if (spec.order < 0 || spec.order > kMaxOrder) {
-    return Error{"basis order must be 0.." + std::to_string(kMaxOrder) + ", got " +
-                 std::to_string(spec.order)};
+    return Error{"basis order must be 0.." + std::to_string(kMaxOrder) + ", got " + std::to_string(spec.order)};
   }
   for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
     const InputNormalisation& in = spec.inputs[i];
@@ -97,17 +95,16 @@ Result<Basis> Basis::create(BasisSpec spec) {
     }
   }
   for (std::size_t i = 0; i < spec.extras.size(); ++i) {
-    if (std::find(spec.extras.begin(), spec.extras.begin() + static_cast<std::ptrdiff_t>(i),
-                  spec.extras[i]) != spec.extras.begin() + static_cast<std::ptrdiff_t>(i)) {
+    if (std::find(spec.extras.begin(), spec.extras.begin() + static_cast<std::ptrdiff_t>(i), spec.extras[i]) !=
+        spec.extras.begin() + static_cast<std::ptrdiff_t>(i)) {
       return Error{std::string("basis extra feature '") + extraFeatureName(spec.extras[i]) +
                    "' is listed twice; list each extra at most once"};
     }
   }
   const std::size_t terms = monomialCount(n, spec.order);
   if (terms + spec.extras.size() > kMaxStateFeatures) {
-    return Error{"basis has " + std::to_string(terms + spec.extras.size()) +
-                 " state features, more than the limit " + std::to_string(kMaxStateFeatures) +
-                 "; lower the order or the number of inputs"};
+    return Error{"basis has " + std::to_string(terms + spec.extras.size()) + " state features, more than the limit " +
+                 std::to_string(kMaxStateFeatures) + "; lower the order or the number of inputs"};
   }
 
   Basis basis;

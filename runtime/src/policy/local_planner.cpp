@@ -11,12 +11,14 @@ namespace {
 
 Status checkPolicies(const RangeSensors& sensors, const Policy& sa, const Policy* oa) {
   if (sa.actionCount() == 0 || sa.mdp() != MdpKind::SubgoalApproaching)
-    return Error{"local planner: the sa policy is empty or not a subgoal-approaching policy; pass the SA policy "
-                 "(mdp \"sa\") of the policy file or NavAsset::saPolicy()"};
+    return Error{
+        "local planner: the sa policy is empty or not a subgoal-approaching policy; pass the SA policy "
+        "(mdp \"sa\") of the policy file or NavAsset::saPolicy()"};
   if (oa == nullptr) return {};
   if (oa->actionCount() == 0 || oa->mdp() != MdpKind::ObstacleAvoiding)
-    return Error{"local planner: the oa policy is empty or not an obstacle-avoiding policy; pass the OA policy "
-                 "(mdp \"oa\") or null for SA only"};
+    return Error{
+        "local planner: the oa policy is empty or not an obstacle-avoiding policy; pass the OA policy "
+        "(mdp \"oa\") or null for SA only"};
   // The OA basis divides each reading by D_max; readings of another range would reach
   // the policy outside the scale it was trained on.
   const double range = sensors.settings().range;

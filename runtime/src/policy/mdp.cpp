@@ -37,9 +37,7 @@ std::array<double, 3> sortedSide(Span<const double> readings, std::size_t first)
 
 }  // namespace
 
-const char* mdpKindName(MdpKind kind) {
-  return kind == MdpKind::SubgoalApproaching ? "sa" : "oa";
-}
+const char* mdpKindName(MdpKind kind) { return kind == MdpKind::SubgoalApproaching ? "sa" : "oa"; }
 
 Result<MdpKind> parseMdpKind(const std::string& name) {
   for (MdpKind kind : {MdpKind::SubgoalApproaching, MdpKind::ObstacleAvoiding})
@@ -78,9 +76,7 @@ BasisSpec saBasisSpec(const SaSettings& settings, int order) {
   return spec;
 }
 
-const char* oaRewardKindName(OaRewardKind kind) {
-  return kind == OaRewardKind::Concise ? "concise" : "comparative";
-}
+const char* oaRewardKindName(OaRewardKind kind) { return kind == OaRewardKind::Concise ? "concise" : "comparative"; }
 
 Result<OaRewardKind> parseOaRewardKind(const std::string& name) {
   for (OaRewardKind kind : {OaRewardKind::Concise, OaRewardKind::ComparativeValue})
@@ -121,13 +117,13 @@ double oaComparativeReward(Span<const double> readings, const OaSettings& settin
   const double sMin = std::min(left[0], right[0]);
   if (sMin < settings.brakeDistance) return settings.collisionReward;  // row 1
   if (sMin >= safeDistance) return 0.0;                                // row 2
-  const auto differ = [&](std::size_t rank) {
-    return std::abs(left[rank] - right[rank]) > settings.tieTolerance;
-  };
+  const auto differ = [&](std::size_t rank) { return std::abs(left[rank] - right[rank]) > settings.tieTolerance; };
   // Rows 3-5: the first rank at which the two sides differ decides (rank 3 regardless).
   std::size_t rank = 2;
-  if (differ(0)) rank = 0;
-  else if (differ(1)) rank = 1;
+  if (differ(0))
+    rank = 0;
+  else if (differ(1))
+    rank = 1;
   return -settings.comparativeScale * (safeDistance - std::min(left[rank], right[rank]));
 }
 

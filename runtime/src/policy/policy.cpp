@@ -54,8 +54,9 @@ Span<const double> Policy::actionWeights(Action action) const {
 
 Status Policy::checkInput(Span<const double> raw) const {
   if (actionCount_ == 0)
-    return Error{"policy: the policy is empty (default-constructed); build it with Policy::create or take it from a "
-                 "policy file or a NavAsset"};
+    return Error{
+        "policy: the policy is empty (default-constructed); build it with Policy::create or take it from a "
+        "policy file or a NavAsset"};
   if (raw.size() != basis_.inputCount())
     return Error{std::string(mdpKindName(mdp_)) + " policy: got " + std::to_string(raw.size()) +
                  " raw inputs, its basis reads " + std::to_string(basis_.inputCount()) +

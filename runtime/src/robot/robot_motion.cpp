@@ -3,8 +3,7 @@
 
 namespace sgrl {
 
-bool robotCollides(const PhysicsScene& scene, const RobotPose& pose, const RobotSettings& settings,
-                   BodyId self) {
+bool robotCollides(const PhysicsScene& scene, const RobotPose& pose, const RobotSettings& settings, BodyId self) {
   return scene.overlapsDisk({pose.x, pose.y}, settings.radius, self);
 }
 

@@ -60,8 +60,8 @@ RangeSensors::RangeSensors(const SensorSettings& settings) : settings_(settings)
   for (double a : rayAngles_) rayDirections_.push_back({std::cos(a), std::sin(a)});
 }
 
-void RangeSensors::readRays(const PhysicsScene& scene, const RobotPose& pose, BodyId self,
-                            Span<double> rayDistances, FanCastMethod method) const {
+void RangeSensors::readRays(const PhysicsScene& scene, const RobotPose& pose, BodyId self, Span<double> rayDistances,
+                            FanCastMethod method) const {
   SGRL_ASSERT(rayDistances.size() == rayDirections_.size());
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   std::array<Vec2, kMaxRays> world;
@@ -69,8 +69,8 @@ void RangeSensors::readRays(const PhysicsScene& scene, const RobotPose& pose, Bo
     const Vec2 d = rayDirections_[k];
     world[k] = {c * d.x - s * d.y, s * d.x + c * d.y};
   }
-  scene.castFan({pose.x, pose.y}, Span<const Vec2>(world.data(), rayDirections_.size()), settings_.range,
-                self, rayDistances, method);
+  scene.castFan({pose.x, pose.y}, Span<const Vec2>(world.data(), rayDirections_.size()), settings_.range, self,
+                rayDistances, method);
 }
 
 SensorReadings RangeSensors::read(const PhysicsScene& scene, const RobotPose& pose, BodyId self,

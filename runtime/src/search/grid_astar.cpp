@@ -5,10 +5,10 @@
 #include <cstdlib>
 #include <vector>
 
-#include "sgrl/octile.h"
 #include "search/path_query.h"
 #include "search/search_heap_order.h"
 #include "search/workspace_state.h"
+#include "sgrl/octile.h"
 
 namespace sgrl {
 namespace {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "sgrl/octile.h"
 #include "search/path_query.h"
+#include "sgrl/octile.h"
 
 namespace sgrl {
 

@@ -78,7 +78,8 @@ class SearchHeap {
  private:
   /// SearchHeapOrder: a leaves after b. Bitwise operators keep it free of branches.
   static bool worse(const Entry& a, const Entry& b) {
-    return static_cast<bool>(static_cast<int>(a.f > b.f) | (static_cast<int>(a.f == b.f) & static_cast<int>(a.g < b.g)));
+    return static_cast<bool>(static_cast<int>(a.f > b.f) |
+                             (static_cast<int>(a.f == b.f) & static_cast<int>(a.g < b.g)));
   }
 
   std::vector<Entry>& storage_;  // capacity only; entries [0, size_) form the heap
@@ -180,7 +181,7 @@ class QuadKeyHeap {
   /// yes (0 or 1) ? x : y, without a branch.
   static Key select(std::size_t yes, Key x, Key y) { return y ^ ((x ^ y) & maskOf(Key{}, yes)); }
   static constexpr std::size_t kSlack = 4;  // sentinel slots kept after the last entry
-  std::vector<Key>& storage_;  // capacity only; keys [0, size_) form the heap
+  std::vector<Key>& storage_;               // capacity only; keys [0, size_) form the heap
   std::size_t size_ = 0;
 };
 

@@ -115,8 +115,7 @@ bool SubgoalClearance::directHReachable(Cell a, Cell b) const {
 }
 
 std::size_t SubgoalClearance::memoryBytes() const {
-  return clearances_.capacity() * sizeof(Clearances) +
-         subgoals_.capacity() * sizeof(Cell);
+  return clearances_.capacity() * sizeof(Clearances) + subgoals_.capacity() * sizeof(Cell);
 }
 
 }  // namespace sgrl

@@ -76,7 +76,8 @@ Result<RepairableSubgoalGraph> RepairableSubgoalGraph::build(const Grid& plannin
   g.regionStamp_.assign(planningGrid.cellCount(), 0);
   g.walkStamp_.assign(planningGrid.cellCount() * 4, 0);
   for (std::uint32_t slot = 0; slot < slots; ++slot)
-    g.clearance_.forEachDirectHReachable(g.slotCells()[slot], [&](std::uint32_t other, Cell) { g.addDirected(slot, other); });
+    g.clearance_.forEachDirectHReachable(g.slotCells()[slot],
+                                         [&](std::uint32_t other, Cell) { g.addDirected(slot, other); });
   return g;
 }
 

@@ -163,7 +163,6 @@ class SubgoalHierarchy::Builder {
     }
   }
 
-
   bool contractAll() {
     using Entry = std::pair<int, std::uint32_t>;  // (priority, node): lowest first, ties by index
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
@@ -222,7 +221,8 @@ class SubgoalHierarchy::Builder {
     const auto edgeTo = [&](std::uint32_t from, std::uint32_t to) {
       const UpEdge* begin = h_.up_.data() + h_.upOffsets_[from];
       const UpEdge* end = h_.up_.data() + h_.upOffsets_[from + 1];
-      const UpEdge* found = std::lower_bound(begin, end, to, [](const UpEdge& e, std::uint32_t t) { return e.target < t; });
+      const UpEdge* found =
+          std::lower_bound(begin, end, to, [](const UpEdge& e, std::uint32_t t) { return e.target < t; });
       return found != end && found->target == to ? static_cast<std::uint32_t>(found - h_.up_.data()) : kNone;
     };
     for (std::uint32_t node = 0; node < count; ++node)
@@ -266,11 +266,12 @@ Result<SubgoalHierarchy> SubgoalHierarchy::build(const Grid& planningGrid, const
   const bool tableFits = globalCount < kNoSlot && tableBytes <= settings.distanceTableByteLimit;
   if (settings.search == HierarchySearch::DistanceTable && !tableFits) {
     return Error{"the distance table of " + std::to_string(globalCount) + " global subgoals needs " +
-                 std::to_string(tableBytes) + " bytes, over distanceTableByteLimit = " +
-                 std::to_string(settings.distanceTableByteLimit) +
+                 std::to_string(tableBytes) +
+                 " bytes, over distanceTableByteLimit = " + std::to_string(settings.distanceTableByteLimit) +
                  " (and it needs fewer than 65535 global subgoals): raise the limit or use HierarchySearch::Automatic"};
   }
-  if (settings.search == HierarchySearch::DistanceTable || (settings.search == HierarchySearch::Automatic && tableFits)) {
+  if (settings.search == HierarchySearch::DistanceTable ||
+      (settings.search == HierarchySearch::Automatic && tableFits)) {
     hierarchy.buildDistanceTable();
     hierarchy.search_ = HierarchySearch::DistanceTable;
     return hierarchy;

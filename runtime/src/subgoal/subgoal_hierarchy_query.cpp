@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <limits>
 
-#include "sgrl/octile.h"
-#include "sgrl/subgoal_hierarchy.h"
 #include "search/path_query.h"
 #include "search/workspace_state.h"
+#include "sgrl/octile.h"
+#include "sgrl/subgoal_hierarchy.h"
 #include "subgoal/subgoal_hierarchy_query.h"
 #include "subgoal/two_level_query.h"
 
@@ -76,7 +76,6 @@ void SubgoalHierarchyQuery::appendEdge(const SubgoalHierarchy& h, std::uint32_t 
   }
 }
 
-
 SubgoalHierarchyState::LocalRoute SubgoalHierarchyQuery::bestLocalRoute(const SubgoalHierarchy& h,
                                                                         SubgoalHierarchyState& ws, Cell start,
                                                                         Cell goal, double bound) {
@@ -107,8 +106,9 @@ SubgoalHierarchyState::LocalRoute SubgoalHierarchyQuery::bestLocalRoute(const Su
   return best;
 }
 
-void SubgoalHierarchyQuery::appendSeedToStart(const SubgoalHierarchy& h, Cell start, std::uint32_t node, std::uint32_t via,
-                                              std::uint32_t viaEdge, SubgoalHierarchyState& ws, std::vector<Cell>& out) {
+void SubgoalHierarchyQuery::appendSeedToStart(const SubgoalHierarchy& h, Cell start, std::uint32_t node,
+                                              std::uint32_t via, std::uint32_t viaEdge, SubgoalHierarchyState& ws,
+                                              std::vector<Cell>& out) {
   const auto& tl = h.twoLevel_;
   if (via != h.kNone) {
     if (!(tl.cells_[via] == start)) out.push_back(tl.cells_[via]);

@@ -95,7 +95,7 @@ struct SubgoalHierarchyState {
   std::vector<std::uint32_t> chain;
   std::vector<ExpandFrame> stack;
   std::vector<TwoLevelExpandFrame> twoLevelStack;  // expands the two-level graph's added edges
-  TwoLevelQueryWorkspace twoLevel;  // queries of HierarchySearch::TwoLevel
+  TwoLevelQueryWorkspace twoLevel;                 // queries of HierarchySearch::TwoLevel
   std::uint32_t stamp = 0;
   std::size_t expanded = 0;
 };

@@ -199,9 +199,8 @@ PathStatus SubgoalHierarchyQuery::findPathInTable(const SubgoalHierarchy& h, Cel
       }
     }
     // In bound order, both loops below can stop at the first hopeless entry.
-    std::sort(frontier.begin(), frontier.end(), [](const auto& a, const auto& b) {
-      return a.bound != b.bound ? a.bound < b.bound : a.node < b.node;
-    });
+    std::sort(frontier.begin(), frontier.end(),
+              [](const auto& a, const auto& b) { return a.bound != b.bound ? a.bound < b.bound : a.node < b.node; });
   }
 
   // Least start cost + table distance + goal cost. A pair's octile bound (start cost +
@@ -235,7 +234,8 @@ PathStatus SubgoalHierarchyQuery::findPathInTable(const SubgoalHierarchy& h, Cel
     appendSeedToStart(h, start, bestFrom.node, bestFrom.via, bestFrom.viaEdge, ws, wp);
     for (std::uint32_t node = bestFrom.node; node != bestTo.node;) {
       const std::uint32_t id = h.subgoalOfNode_[node];
-      const std::uint32_t edge = tl.offsets_[id] + h.tableFirstSlot_[static_cast<std::size_t>(node) * count + bestTo.node];
+      const std::uint32_t edge =
+          tl.offsets_[id] + h.tableFirstSlot_[static_cast<std::size_t>(node) * count + bestTo.node];
       TwoLevelQuery::appendMidpoints(tl, edge, false, ws.twoLevelStack, wp);
       node = h.nodeOfSubgoal_[tl.edges_[edge].target];
       wp.push_back(tl.cells_[h.subgoalOfNode_[node]]);

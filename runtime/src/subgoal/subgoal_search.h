@@ -8,14 +8,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "search/path_query.h"
+#include "search/search_heap.h"
+#include "search/workspace_state.h"
 #include "sgrl/detail/portability.h"
 #include "sgrl/grid.h"
 #include "sgrl/grid_path.h"
 #include "sgrl/octile.h"
 #include "sgrl/subgoal_clearance.h"
-#include "search/path_query.h"
-#include "search/search_heap.h"
-#include "search/workspace_state.h"
 
 namespace sgrl::detail {
 
@@ -130,7 +130,8 @@ PathStatus findSubgoalPath(const Grid& grid, const SubgoalClearance& clearance, 
       const Cell there = cells[next];
       relax(next, there, entry.g + octileDistance(here, there), entry.node);
     });
-    if (node.goalStamp == stamp && goalId == n + 1) relax(goalId, goal, entry.g + octileDistance(here, goal), entry.node);
+    if (node.goalStamp == stamp && goalId == n + 1)
+      relax(goalId, goal, entry.g + octileDistance(here, goal), entry.node);
   }
   if (!reached) return out.status = PathStatus::Unreachable;
 

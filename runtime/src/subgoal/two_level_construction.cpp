@@ -52,7 +52,7 @@ class TwoLevelBuilder {
     double f;     // A* priority (a lower bound when version is old)
     double dist;  // path length from the search source
     std::uint32_t node;
-    std::uint32_t version;  // openVersion_ when f was computed
+    std::uint32_t version;                                                // openVersion_ when f was computed
     bool operator<(const HeapEntry& other) const { return f > other.f; }  // min-heap
   };
   static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
@@ -354,11 +354,11 @@ class TwoLevelBuilder {
   std::vector<std::uint8_t> satisfied_;
   std::vector<std::uint32_t> openTargets_, openPosition_;  // unsatisfied target slots, slot -> position
   std::vector<Cell> targetCells_;
-  std::vector<std::uint32_t> neighbourIds_;     // s's neighbours
-  std::vector<double> toS_;                     // c(neighbour, s)
-  std::vector<std::uint32_t> neighbourSlot_;    // per subgoal: index in neighbourIds_, or kNone
-  std::vector<std::uint8_t> pairDone_;          // per pair (i < j) of s's neighbours: witness found
-  std::vector<std::uint32_t> targetIds_;        // per target slot: index in neighbourIds_
+  std::vector<std::uint32_t> neighbourIds_;   // s's neighbours
+  std::vector<double> toS_;                   // c(neighbour, s)
+  std::vector<std::uint32_t> neighbourSlot_;  // per subgoal: index in neighbourIds_, or kNone
+  std::vector<std::uint8_t> pairDone_;        // per pair (i < j) of s's neighbours: witness found
+  std::vector<std::uint32_t> targetIds_;      // per target slot: index in neighbourIds_
   // Buckets of markShortWitnesses: per global x, a list of (neighbour of s, c(neighbour, x)).
   struct Link {
     std::uint32_t neighbour;

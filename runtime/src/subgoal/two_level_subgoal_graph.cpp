@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <limits>
 
-#include "sgrl/octile.h"
-#include "sgrl/two_level_subgoal_graph.h"
 #include "search/path_query.h"
 #include "search/search_heap.h"
 #include "search/workspace_state.h"
+#include "sgrl/octile.h"
+#include "sgrl/two_level_subgoal_graph.h"
 #include "subgoal/two_level_query.h"
 
 namespace sgrl {
@@ -73,7 +73,8 @@ void TwoLevelQuery::appendMidpoints(const TwoLevelSubgoalGraph& graph, std::uint
     if (split.first == graph.kNone) continue;
     // The first half's edge ends at the midpoint and holds its cell (no look-up in cells_).
     const TwoLevelSubgoalGraph::Edge& toMidpoint = graph.edges_[split.first];
-    const std::uint32_t midpoint = static_cast<std::uint32_t>(toMidpoint.x) | static_cast<std::uint32_t>(toMidpoint.y) << 16;
+    const std::uint32_t midpoint = static_cast<std::uint32_t>(toMidpoint.x) | static_cast<std::uint32_t>(toMidpoint.y)
+                                                                                  << 16;
     // In-order: first half, midpoint, second half (mirrored when reversed); pushed backwards.
     if (frame.kind == 0) {
       stack.push_back({split.second, 0});
@@ -90,7 +91,8 @@ void TwoLevelQuery::appendMidpoints(const TwoLevelSubgoalGraph& graph, std::uint
 // Marks every node with a link to the goal: the goal's direct-h-reachable subgoals (or
 // the goal subgoal itself), and for each local one also its neighbours through it.
 // Runs right after prepare(), so a node stamped in this query is one with a link.
-void TwoLevelQuery::linkGoal(const TwoLevelSubgoalGraph& graph, Cell goal, std::uint32_t goalCode, TwoLevelQueryState& ws) {
+void TwoLevelQuery::linkGoal(const TwoLevelSubgoalGraph& graph, Cell goal, std::uint32_t goalCode,
+                             TwoLevelQueryState& ws) {
   auto& states = ws.states;
   const std::uint32_t stamp = ws.stamp;
   auto& links = ws.goalLinks;
@@ -106,17 +108,17 @@ void TwoLevelQuery::linkGoal(const TwoLevelSubgoalGraph& graph, Cell goal, std::
   links.clear();
   const auto offer = [&](std::uint32_t id, double cost, std::uint32_t via, std::uint32_t viaEdge)
                          SGRL_LAMBDA_FORCE_INLINE {
-    auto& state = states[id];
-    if (state.stamp == stamp) {
-      auto& link = links[goalSlotOf(state.info)];
-      if (link.via != graph.kNone && cost < link.cost) link = {id, via, viaEdge, cost};
-      return;
-    }
-    state.g = kUnreached;
-    state.stamp = stamp;
-    state.info = slotInfo(links.size());
-    links.push_back({id, via, viaEdge, cost});
-  };
+                           auto& state = states[id];
+                           if (state.stamp == stamp) {
+                             auto& link = links[goalSlotOf(state.info)];
+                             if (link.via != graph.kNone && cost < link.cost) link = {id, via, viaEdge, cost};
+                             return;
+                           }
+                           state.g = kUnreached;
+                           state.stamp = stamp;
+                           state.info = slotInfo(links.size());
+                           links.push_back({id, via, viaEdge, cost});
+                         };
   // First the goal's own subgoals (direct links are never replaced: through another
   // subgoal is never shorter), then, for each local one, its global neighbours through
   // it. Its local neighbours are linked from the start side (only the start's local
@@ -228,15 +230,15 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
   };
   const auto relax = [&](std::uint32_t id, Cell cell, double g, std::uint32_t parent, std::uint32_t edge)
                          SGRL_LAMBDA_FORCE_INLINE {
-    auto& state = states[id];
-    if (state.stamp != stamp) {
-      state.stamp = stamp;
-      state.info = 0;
-    } else if ((state.info & kExpanded) || g >= state.g) {
-      return;
-    }
-    improve(state, id, cell, g, parent, edge);
-  };
+                           auto& state = states[id];
+                           if (state.stamp != stamp) {
+                             state.stamp = stamp;
+                             state.info = 0;
+                           } else if ((state.info & kExpanded) || g >= state.g) {
+                             return;
+                           }
+                           improve(state, id, cell, g, parent, edge);
+                         };
   {
     auto& state = states[startId];
     if (state.stamp != stamp) {  // (a goal-linked start keeps its link)
@@ -331,12 +333,14 @@ PathStatus TwoLevelSubgoalGraph::findPath(Cell start, Cell goal, TwoLevelQueryWo
   out.waypoints.push_back(cellOf(reversed.back()));
   for (std::size_t i = reversed.size() - 1; i-- > 0;) {
     const std::uint32_t id = reversed[i];
-    if (parents[id].parentEdge != kNone) TwoLevelQuery::appendMidpoints(*this, parents[id].parentEdge, false, ws.expandStack, out.waypoints);
+    if (parents[id].parentEdge != kNone)
+      TwoLevelQuery::appendMidpoints(*this, parents[id].parentEdge, false, ws.expandStack, out.waypoints);
     out.waypoints.push_back(cellOf(id));
   }
   const auto& link = links[goalSlotOf(states[reversed.front()].info)];
   if (link.via != kNone) {
-    TwoLevelQuery::appendMidpoints(*this, link.viaEdge, true, ws.expandStack, out.waypoints);  // viaEdge runs via -> node
+    TwoLevelQuery::appendMidpoints(*this, link.viaEdge, true, ws.expandStack,
+                                   out.waypoints);  // viaEdge runs via -> node
     out.waypoints.push_back(cells_[link.via]);
   }
   if (!(out.waypoints.back() == goal)) out.waypoints.push_back(goal);

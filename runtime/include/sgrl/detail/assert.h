@@ -14,6 +14,5 @@ void assertFailed(const char* condition, const char* file, int line);
 #ifdef NDEBUG
 #define SGRL_ASSERT(condition) ((void)0)
 #else
-#define SGRL_ASSERT(condition) \
-  ((condition) ? (void)0 : ::sgrl::detail::assertFailed(#condition, __FILE__, __LINE__))
+#define SGRL_ASSERT(condition) ((condition) ? (void)0 : ::sgrl::detail::assertFailed(#condition, __FILE__, __LINE__))
 #endif
