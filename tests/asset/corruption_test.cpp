@@ -5,8 +5,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "nav_test_support.h"
+#include "sgrl/hooks.h"
 #include "test_paths.h"
 
 namespace sgrl::test {
@@ -133,10 +136,23 @@ TEST_F(NavAssetCorruption, AnUnknownCriticalSectionIsRejectedByType) {
   EXPECT_TRUE(rejects(crafted, {"critical section ZQXW", "unknown"}));
 }
 
+std::vector<std::string> warnings;
+void recordWarning(LogLevel level, const char* message) {
+  if (level == LogLevel::Warning) warnings.emplace_back(message);
+}
+
 TEST_F(NavAssetCorruption, AnUnknownOptionalSectionIsSkipped) {
   const Bytes crafted = nav::insertSection(good(), 2, "XTRA", false, Bytes(100, 0x5A));
+  warnings.clear();
+  setLogHandler(&recordWarning);
   Result<NavAsset> loaded = loadBytes(crafted);
+  setLogHandler(nullptr);
   ASSERT_TRUE(loaded.ok()) << loaded.message();
+  // The host hears of the skip through its log handler, naming the file and the section.
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("skipped the optional section XTRA"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find(" unknown to this runtime"), std::string::npos) << warnings[0];
+  EXPECT_EQ(warnings[0].rfind("test.nav: ", 0), 0u) << warnings[0];
   ASSERT_EQ(loaded->sections().size(), 9u);
   const NavSectionInfo& extra = loaded->sections()[2];
   EXPECT_EQ(extra.type, "XTRA");

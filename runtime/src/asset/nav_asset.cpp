@@ -11,6 +11,7 @@
 #include "asset/nav_container.h"
 #include "asset/nav_graph_codec.h"
 #include "asset/nav_sections.h"
+#include "sgrl/detail/log.h"
 
 namespace sgrl {
 namespace {
@@ -272,6 +273,12 @@ class NavAssetReader {
       auto in = readerFor(*bake);
       if (!asset::readTextFields(in, "fields", asset.bakeInfo_) || !in.expectEnd()) return damaged(in);
     }
+    // Reported only once the load has succeeded: a failed load's Error is its one report.
+    for (const NavSectionInfo& section : asset.sections_)
+      if (!section.known)
+        detail::log(LogLevel::Warning, source + ": skipped the optional section " + section.type +
+                                           ", unknown to this runtime (format version " +
+                                           std::to_string(NavAsset::kFormatVersion) + "; a newer sgrl wrote it)");
     return asset;
   }
 };
