@@ -50,10 +50,8 @@ format-check: deps
 
 # The checks of .clang-tidy over the shipped code (runtime, plugin) and the editor tools,
 # with the compile commands of the clang build (run after test-clang, which makes them).
-TIDY_SOURCES = git ls-files 'runtime/src/*.cpp' 'plugin/src/*.cpp' 'editor_tools/*.cpp'
 tidy: deps
-	@test -f $(CLANG_DIR)/compile_commands.json || { echo "tidy: run 'make test-clang' first (it writes $(CLANG_DIR)/compile_commands.json)"; exit 1; }
-	$(TIDY_SOURCES) | xargs -P $(JOBS) -n 4 clang-tidy -p $(CLANG_DIR) --quiet
+	@bash tools/tidy.sh $(CLANG_DIR) $(JOBS)
 
 bench: build
 	@for b in $(BUILD_DIR)/bin/bench_*; do echo "== $$b"; $$b; done

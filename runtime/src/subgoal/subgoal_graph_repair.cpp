@@ -240,6 +240,7 @@ std::vector<std::pair<Cell, Cell>> RepairableSubgoalGraph::edgeCellPairs() const
   }
   std::sort(keys.begin(), keys.end());
   std::vector<std::pair<Cell, Cell>> pairs;
+  pairs.reserve(keys.size());
   const auto cellOf = [&](std::size_t i) {
     return Cell{static_cast<int>(i % static_cast<std::size_t>(grid_.width())),
                 static_cast<int>(i / static_cast<std::size_t>(grid_.width()))};
