@@ -41,6 +41,7 @@ sgrl_test_folder(import LIBS sgrl::runtime sgrl_tools_import nlohmann_json::nloh
 sgrl_test_folder(render LIBS sgrl::runtime sgrl_tools_render sgrl_tools_import sgrl_stb)
 sgrl_test_folder(train LIBS sgrl::runtime sgrl_tools_train sgrl_tools_import)
 sgrl_test_folder(asset LIBS sgrl::runtime sgrl_tools_bake sgrl_tools_train sgrl_tools_import)
+sgrl_test_folder(world LIBS sgrl::runtime sgrl_tools_bake sgrl_tools_train sgrl_tools_import)
 
 # The plugin's C test, compiled by the C compiler only.
 add_executable(test_plugin_c "${PROJECT_SOURCE_DIR}/plugin/examples/c_smoke.c")

@@ -1,0 +1,259 @@
+#pragma once
+// NavWorld: NPC agents on a baked level, stepped in a game loop (paper Figure 5 per agent,
+// docs/conventions.md section 7.7; the game-loop rules are docs/nav-world.md's).
+//
+// A world is made from a loaded NavAsset and a NavWorldDef. It owns the Box2D scene of the
+// level (map geometry, run-time obstacles, one circle body per agent), the agents and the
+// obstacles. Each agent:
+//   * gets a goal with setGoal: the subgoal query runs at once (microseconds), so the
+//     returned status is already Moving or Unreachable; no "path pending" frames;
+//   * is driven along its subgoal sequence by the asset's SA and OA policies: every
+//     decision interval (0.5 s) its six range sensors choose OA (S_min < D_sa) or SA, and
+//     the chosen action is held, one fixed step (0.1 s) at a time;
+//   * never overlaps anything: a fixed step whose move would overlap the map, an
+//     obstacle or another agent is not taken; the agent stays at its last free pose, a
+//     BlockedMove event is sent, and it decides again at the next fixed step (a game
+//     cannot end a run at a collision, as the paper's experiments do).
+//
+// Stepping: step(frameSeconds) takes any frame time. Time is accumulated in whole
+// nanoseconds and spent in fixed steps of NavWorldDef::fixedStepSeconds, at most
+// maxFixedStepsPerCall per call (the rest is dropped and reported, never crammed into
+// one long frame). Within a fixed step, every deciding agent first reads a scene that
+// nothing writes, then agents move one after the other in slot order. The same total
+// time therefore gives the same trajectories, bit for bit, whatever the frame times
+// (60 Hz, 144 Hz, jittery).
+//
+// Handles: AgentId and ObstacleId are values (slot index + 1, generation, world tag);
+// all-zero is null. A null, removed or other world's handle is detected in every build
+// and answered with a StaleHandle error (or false from isValid), never a crash.
+//
+// Events: after each step(), events() holds what happened in it, in order; movedAgents()
+// the agents whose pose changed (to sync renderers from one array). Both spans are valid
+// until the next call of step() or of any function that changes the world.
+//
+// Threading: one world is used from one thread; separate worlds are independent.
+// Deterministic: the same asset, calls and frame times give the same results bit for bit.
+//
+// Example (samples/hello_world.cpp is the whole program):
+//     auto asset = std::make_shared<const sgrl::NavAsset>(std::move(*sgrl::NavAsset::loadFile("office.nav")));
+//     sgrl::Result<sgrl::NavWorld> world = sgrl::NavWorld::create(asset);
+//     sgrl::AgentDef def;
+//     def.pose = {3.5, 3.5, 0.0};
+//     sgrl::AgentId npc = *world->addAgent(def);
+//     (void)world->setGoal(npc, {46.5, 46.5});
+//     while (world->agent(npc)->status == sgrl::AgentStatus::Moving) (void)world->step(1.0 / 60.0);
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sgrl/action.h"
+#include "sgrl/grid.h"
+#include "sgrl/grid_path.h"
+#include "sgrl/mdp.h"
+#include "sgrl/nav_asset.h"
+#include "sgrl/physics_scene.h"
+#include "sgrl/result.h"
+#include "sgrl/robot.h"
+#include "sgrl/span.h"
+
+namespace sgrl {
+
+namespace detail {
+struct NavWorldState;
+}
+
+/// Handle of an agent. Zero is null.
+struct AgentId {
+  std::uint32_t index1 = 0;      ///< slot index + 1; 0 = null
+  std::uint16_t generation = 0;  ///< bumped each time the slot is reused
+  std::uint16_t world = 0;       ///< tag of the world that made it (never 0 for a live handle)
+  bool isNull() const { return index1 == 0; }
+  explicit operator bool() const { return !isNull(); }
+  friend constexpr bool operator==(const AgentId& a, const AgentId& b) {
+    return a.index1 == b.index1 && a.generation == b.generation && a.world == b.world;
+  }
+  friend constexpr bool operator!=(const AgentId& a, const AgentId& b) { return !(a == b); }
+};
+
+/// Handle of a run-time obstacle. Zero is null. A separate type from AgentId, so that
+/// one cannot be passed for the other.
+struct ObstacleId {
+  std::uint32_t index1 = 0;      ///< slot index + 1; 0 = null
+  std::uint16_t generation = 0;  ///< bumped each time the slot is reused
+  std::uint16_t world = 0;       ///< tag of the world that made it
+  bool isNull() const { return index1 == 0; }
+  explicit operator bool() const { return !isNull(); }
+  friend constexpr bool operator==(const ObstacleId& a, const ObstacleId& b) {
+    return a.index1 == b.index1 && a.generation == b.generation && a.world == b.world;
+  }
+  friend constexpr bool operator!=(const ObstacleId& a, const ObstacleId& b) { return !(a == b); }
+};
+
+/// Settings of a world (a plain "Def": every field has its default).
+struct NavWorldDef {
+  /// Length of one fixed step, seconds; > 0 and at most the agents' decision interval.
+  /// Agents move and are checked for overlap once per fixed step (0.1 s, conventions 5).
+  double fixedStepSeconds = 0.1;
+  /// Most fixed steps one step() call runs; >= 1. Frame time beyond them is dropped and
+  /// reported in NavStepInfo::droppedSeconds (a long frame never scatters agents).
+  int maxFixedStepsPerCall = 5;
+  /// How far setGoal moves a blocked start or goal cell to a free one (conventions 4.3),
+  /// cells; 0 to 64.
+  int snapRadius = kDefaultSnapRadius;
+  /// Ok, or an error naming the bad field, its value and its limits.
+  Status validate() const;
+};
+
+/// Settings of one agent (a plain "Def").
+struct AgentDef {
+  /// Start pose: world units (conventions 1), heading in radians CCW from +x.
+  RobotPose pose{};
+  /// Kinematics, collision radius and decision timing (conventions 5). The decision
+  /// interval must be a whole number of the world's fixed steps (5 x 0.1 s by default).
+  /// The radius should not exceed the asset's alert robot radius, for which its
+  /// planning grid was made (a larger agent may find its plans too narrow).
+  RobotSettings robot{};
+  /// D_sa and the subgoal tolerances (1.5 intermediate, 0.5 final; world units).
+  ArbitrationSettings arbitration{};
+  /// False: the SA policy alone drives the agent (the paper's "SA only" baseline).
+  bool useObstacleAvoidance = true;
+  /// Handed back in every event of this agent.
+  std::uint64_t userData = 0;
+};
+
+enum class AgentStatus : std::uint8_t {
+  Idle,         ///< no goal
+  Moving,       ///< following its plan
+  Arrived,      ///< within the final tolerance of its goal
+  Unreachable,  ///< setGoal found no path (start or goal blocked beyond the snap radius, or not connected)
+};
+
+/// "idle", "moving", "arrived", "unreachable".
+const char* agentStatusName(AgentStatus status);
+
+/// What setGoal planned.
+struct GoalPlan {
+  AgentStatus status = AgentStatus::Unreachable;    ///< Moving, Arrived (already there) or Unreachable
+  PathStatus pathStatus = PathStatus::Unreachable;  ///< the subgoal query's answer
+  Vec2 goal{};                   ///< the goal the agent drives to (the cell centre it snapped to, if it did)
+  bool startSnapped = false;     ///< the agent's cell was blocked on the planning grid and was moved
+  bool goalSnapped = false;      ///< the goal's cell was blocked on the planning grid and was moved
+  std::size_t subgoalCount = 0;  ///< waypoints after the start, the goal included
+  double pathLength = 0.0;       ///< of the subgoal sequence from the agent's pose, world units
+};
+
+/// An agent, read by value.
+struct AgentState {
+  RobotPose pose{};              ///< now
+  RobotPose previousPose{};      ///< before the last fixed step (for interpolation with NavStepInfo::alpha)
+  Twist velocity{};              ///< of the action being held (zero when not moving)
+  std::optional<Action> action;  ///< the action being held (none before the first decision)
+  MdpKind mdp = MdpKind::SubgoalApproaching;  ///< which policy chose it
+  AgentStatus status = AgentStatus::Idle;
+  std::vector<Vec2> subgoals;      ///< the plan: world points, the last one is the goal
+  std::size_t subgoalIndex = 0;    ///< the subgoal being approached (== subgoals.size() once arrived)
+  double remainingDistance = 0.0;  ///< straight to the current subgoal, then along the plan; world units
+  std::size_t decisions = 0;       ///< decisions taken since the goal was set
+  std::size_t actionChanges = 0;   ///< decisions whose action differed from the one before
+  std::size_t blockedMoves = 0;    ///< fixed steps refused since the goal was set
+  std::uint64_t userData = 0;
+};
+
+enum class NavEventKind : std::uint8_t {
+  SubgoalReached,  ///< an intermediate subgoal was passed (subgoalIndex = its index)
+  GoalReached,     ///< the final goal was reached; exactly once per setGoal
+  PathNotFound,    ///< setGoal found no path (sent with the next step's events)
+  BlockedMove,     ///< a fixed step's move would have overlapped something and was not taken
+};
+
+/// "subgoal reached", "goal reached", "path not found", "blocked move".
+const char* navEventKindName(NavEventKind kind);
+
+struct NavEvent {
+  NavEventKind kind = NavEventKind::GoalReached;
+  AgentId agent{};
+  std::uint64_t userData = 0;
+  std::size_t subgoalIndex = 0;  ///< SubgoalReached: the subgoal passed
+  /// BlockedMove: what the refused move would have overlapped.
+  BodyKind blockedBy = BodyKind::Map;
+};
+
+/// What one step() call did.
+struct NavStepInfo {
+  int fixedSteps = 0;           ///< fixed steps run by this call
+  double droppedSeconds = 0.0;  ///< frame time dropped because of maxFixedStepsPerCall
+  /// Fraction of a fixed step left in the accumulator, [0, 1): draw an agent at
+  /// previousPose + alpha * (pose - previousPose) for smooth motion between steps.
+  double alpha = 0.0;
+};
+
+class NavWorld {
+ public:
+  /// A world on asset (shared: the world keeps it alive). BadArgument errors: null
+  /// asset, def.validate(), or asset policies that do not fit the sensors.
+  static Result<NavWorld> create(std::shared_ptr<const NavAsset> asset, const NavWorldDef& def = {});
+
+  ~NavWorld();
+  NavWorld(NavWorld&&) noexcept;
+  NavWorld& operator=(NavWorld&&) noexcept;
+  NavWorld(const NavWorld&) = delete;
+  NavWorld& operator=(const NavWorld&) = delete;
+
+  const NavAsset& asset() const;
+  const NavWorldDef& def() const;
+  /// The Box2D scene: map geometry, obstacles and one circle per agent (read-only).
+  const PhysicsScene& scene() const;
+
+  // --- agents ------------------------------------------------------------------
+  /// Adds an idle agent. Errors: invalid settings (naming the field), or a pose whose
+  /// disk overlaps the map, an obstacle or another agent (naming which).
+  Result<AgentId> addAgent(const AgentDef& def);
+  /// Removes the agent; its handle (and copies) become stale. StaleHandle error if it
+  /// already is.
+  Status removeAgent(AgentId agent);
+  bool isValid(AgentId agent) const;
+  std::size_t agentCount() const;
+
+  /// Plans from the agent's pose to goal (world units) on the asset's subgoal graph and
+  /// starts moving. A start or goal cell blocked on the planning grid snaps to the
+  /// nearest free cell within the snap radius; the plan says so. Unreachable: the agent
+  /// stays where it is and a PathNotFound event follows with the next step.
+  Result<GoalPlan> setGoal(AgentId agent, Vec2 goal);
+  /// Stops the agent where it is; status Idle.
+  Status clearGoal(AgentId agent);
+  /// Moves the agent to pose at once (no motion between), keeping its handle and goal;
+  /// with a goal it plans again from the new pose. Error if the disk would overlap
+  /// something there (naming what).
+  Result<AgentStatus> teleport(AgentId agent, RobotPose pose);
+  /// The agent now, by value.
+  Result<AgentState> agent(AgentId agent) const;
+
+  // --- obstacles ---------------------------------------------------------------------
+  /// A run-time obstacle that every agent's sensors see from its next decision on.
+  /// Agents keep their plans (paper Figure 7). Errors: bad shape or placement.
+  Result<ObstacleId> addObstacle(const ObstacleShape& shape, Placement placement);
+  Status moveObstacle(ObstacleId obstacle, Placement placement);
+  Status removeObstacle(ObstacleId obstacle);
+  bool isValid(ObstacleId obstacle) const;
+  std::size_t obstacleCount() const;
+
+  // --- stepping ------------------------------------------------------------------------
+  /// Advances the world by frameSeconds (finite, >= 0). BadArgument otherwise.
+  Result<NavStepInfo> step(double frameSeconds);
+  /// The events of the last step(), in order. Valid until the world changes.
+  Span<const NavEvent> events() const;
+  /// The agents whose pose changed in the last step(), in slot order. Valid until the
+  /// world changes.
+  Span<const AgentId> movedAgents() const;
+  /// Simulated time so far: fixed steps run x fixedStepSeconds.
+  double simulatedSeconds() const;
+
+ private:
+  explicit NavWorld(std::unique_ptr<detail::NavWorldState> state);
+  std::unique_ptr<detail::NavWorldState> state_;
+};
+
+}  // namespace sgrl

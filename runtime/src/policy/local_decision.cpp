@@ -1,0 +1,53 @@
+#include "policy/local_decision.h"
+
+#include <cmath>
+#include <string>
+
+namespace sgrl::detail {
+
+Status checkDecisionParts(const DecisionParts& parts, const char* who) {
+  const Policy& sa = *parts.sa;
+  if (sa.actionCount() == 0 || sa.mdp() != MdpKind::SubgoalApproaching)
+    return Error{std::string(who) +
+                 ": the sa policy is empty or not a subgoal-approaching policy; pass the SA policy "
+                 "(mdp \"sa\") of the policy file or NavAsset::saPolicy()"};
+  const Policy* oa = parts.oa;
+  if (oa == nullptr) return {};
+  if (oa->actionCount() == 0 || oa->mdp() != MdpKind::ObstacleAvoiding)
+    return Error{std::string(who) +
+                 ": the oa policy is empty or not an obstacle-avoiding policy; pass the OA policy "
+                 "(mdp \"oa\") or null for SA only"};
+  // The OA basis divides each reading by D_max; readings of another range would reach
+  // the policy outside the scale it was trained on.
+  const double range = parts.sensors->settings().range;
+  for (const InputNormalisation& input : oa->basisSpec().inputs) {
+    if (input.scale != range)
+      return Error{std::string(who) + ": the oa policy was trained for sensor range " + std::to_string(input.scale) +
+                   " (its basis input scale), the sensors have range " + std::to_string(range) +
+                   "; set SensorSettings::range to the policy's range or train a policy for this range"};
+  }
+  return {};
+}
+
+LocalDecision decide(const PhysicsScene& scene, const DecisionParts& parts, const RobotPose& pose, const Vec2* subgoal,
+                     std::size_t subgoalIndex, std::optional<Action> previousAction, BodyId self) {
+  LocalDecision d;
+  d.subgoalIndex = subgoalIndex;
+  d.readings = parts.sensors->read(scene, pose, self);
+  if (subgoal != nullptr) {
+    d.subgoalDistance = std::hypot(subgoal->x - pose.x, subgoal->y - pose.y);
+    d.subgoalAngle = signedAngleTo(pose.theta, subgoal->x - pose.x, subgoal->y - pose.y);
+  }
+  d.mdp = parts.oa != nullptr ? chooseMdp(d.readings, parts.arbitration) : MdpKind::SubgoalApproaching;
+  // checkDecisionParts matched each policy to its MDP, whose state has exactly these
+  // inputs, so greedyAction cannot fail here.
+  if (d.mdp == MdpKind::ObstacleAvoiding) {
+    d.action = parts.oa->greedyAction(d.readings, previousAction).value();
+  } else {
+    const double state[] = {d.subgoalDistance, d.subgoalAngle};
+    d.action = parts.sa->greedyAction(state, previousAction).value();
+  }
+  return d;
+}
+
+}  // namespace sgrl::detail

@@ -1,0 +1,28 @@
+#pragma once
+// Not API: one decision of the Figure 5 planner (conventions 7.7), shared by LocalPlanner
+// and NavWorld's agents so that the arbitration exists once.
+#include <cstddef>
+#include <optional>
+
+#include "sgrl/local_planner.h"
+
+namespace sgrl::detail {
+
+/// The policies and sensors a decision uses; checked once by checkDecisionParts.
+struct DecisionParts {
+  const RangeSensors* sensors = nullptr;
+  const Policy* sa = nullptr;
+  const Policy* oa = nullptr;  ///< null: SA only
+  ArbitrationSettings arbitration{};
+};
+
+/// Ok when sa is a non-empty SA policy and oa (if any) a non-empty OA policy whose basis
+/// expects the sensors' range; else a BadArgument error prefixed with `who`.
+Status checkDecisionParts(const DecisionParts& parts, const char* who);
+
+/// Reads the sensors at pose and lets SA or OA choose (parts checked). subgoal: the one
+/// being approached (null once none is left: SA then sees distance and angle 0).
+LocalDecision decide(const PhysicsScene& scene, const DecisionParts& parts, const RobotPose& pose, const Vec2* subgoal,
+                     std::size_t subgoalIndex, std::optional<Action> previousAction, BodyId self);
+
+}  // namespace sgrl::detail

@@ -1,0 +1,530 @@
+// NavWorld: agents, obstacles and the fixed-step loop over one baked level (nav_world.h).
+#include "sgrl/nav_world.h"
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "policy/local_decision.h"
+#include "sgrl/sensors.h"
+
+namespace sgrl {
+
+namespace detail {
+
+struct AgentSlot {
+  std::uint16_t generation = 0;
+  bool alive = false;
+  AgentDef def;
+  DecisionParts parts;
+  BodyId body;
+  RobotPose pose;
+  RobotPose previousPose;
+  std::optional<Action> action;
+  MdpKind mdp = MdpKind::SubgoalApproaching;
+  AgentStatus status = AgentStatus::Idle;
+  bool hasGoal = false;
+  Vec2 requestedGoal{};  ///< as setGoal was given it (teleport plans to it again)
+  Vec2 goal{};           ///< the point driven to (snapped if it had to be)
+  std::vector<Vec2> subgoals;
+  std::size_t subgoalIndex = 0;
+  int stepsPerDecision = 5;
+  int stepsUntilDecision = 0;  ///< 0: decide at the next fixed step
+  std::size_t decisions = 0;
+  std::size_t actionChanges = 0;
+  std::size_t blockedMoves = 0;
+  std::int64_t movedInCall = -1;  ///< the step() call in which the pose last changed
+};
+
+struct ObstacleSlot {
+  std::uint16_t generation = 0;
+  bool alive = false;
+  BodyId body;
+};
+
+struct NavWorldState {
+  std::shared_ptr<const NavAsset> asset;
+  NavWorldDef def;
+  std::uint16_t tag = 0;
+  PhysicsScene scene;
+  RangeSensors sensors;
+  NavQueryWorkspace query;
+  GridPath path;
+  std::vector<AgentSlot> agents;
+  std::vector<std::uint32_t> freeAgents;  ///< LIFO: the most recently freed slot is reused first
+  std::size_t agentCount = 0;
+  std::vector<ObstacleSlot> obstacles;
+  std::vector<std::uint32_t> freeObstacles;
+  std::size_t obstacleCount = 0;
+  std::int64_t fixedStepNanoseconds = 0;
+  std::int64_t accumulatedNanoseconds = 0;
+  std::int64_t fixedStepsRun = 0;
+  std::int64_t stepCalls = 0;
+  std::vector<NavEvent> events;
+  std::vector<NavEvent> pendingEvents;  ///< raised between steps (setGoal), sent with the next step
+  std::vector<AgentId> moved;
+  std::vector<std::uint32_t> deciding;  ///< scratch: slots that decide in this fixed step
+
+  NavWorldState(std::shared_ptr<const NavAsset> a, const NavWorldDef& d, RangeSensors s)
+      : asset(std::move(a)), def(d), scene(asset->grid()), sensors(std::move(s)) {}
+};
+
+}  // namespace detail
+
+namespace {
+
+using detail::AgentSlot;
+using detail::NavWorldState;
+using detail::ObstacleSlot;
+
+std::uint16_t nextWorldTag() {
+  static std::atomic<std::uint32_t> counter{0};
+  // 1..65535, then around again (a handle kept across 65535 worlds could alias: documented).
+  return static_cast<std::uint16_t>(counter.fetch_add(1, std::memory_order_relaxed) % 65535u + 1u);
+}
+
+std::string number(double value) {
+  std::string text = std::to_string(value);
+  while (text.size() > 1 && text.back() == '0') text.pop_back();
+  if (!text.empty() && text.back() == '.') text.pop_back();
+  return text;
+}
+
+const char* bodyKindName(BodyKind kind) {
+  switch (kind) {
+    case BodyKind::Map: return "the map";
+    case BodyKind::Boundary: return "the map boundary";
+    case BodyKind::Obstacle: return "an obstacle";
+    case BodyKind::Agent: return "another agent";
+  }
+  return "something";
+}
+
+Error staleAgent(const char* call) {
+  return Error{std::string("NavWorld::") + call +
+                   ": the agent handle is null, removed or of another world; use the AgentId that addAgent "
+                   "returned and check isValid",
+               ErrorCode::StaleHandle};
+}
+
+Error staleObstacle(const char* call) {
+  return Error{std::string("NavWorld::") + call +
+                   ": the obstacle handle is null, removed or of another world; use the ObstacleId that "
+                   "addObstacle returned and check isValid",
+               ErrorCode::StaleHandle};
+}
+
+/// The live slot a handle names, or null for a null, stale or other world's handle.
+template <class Slots, class Id>
+auto liveSlot(Slots& slots, std::uint16_t tag, Id id) -> decltype(&slots[0]) {
+  if (id.isNull() || id.world != tag || id.index1 > slots.size()) return nullptr;
+  auto& slot = slots[id.index1 - 1];
+  return slot.alive && slot.generation == id.generation ? &slot : nullptr;
+}
+
+/// Takes a slot from the free list or appends one; the slot's generation is already bumped.
+template <class Slot>
+std::uint32_t takeSlot(std::vector<Slot>& slots, std::vector<std::uint32_t>& freeList) {
+  if (!freeList.empty()) {
+    const std::uint32_t index = freeList.back();
+    freeList.pop_back();
+    return index;
+  }
+  slots.emplace_back();
+  return static_cast<std::uint32_t>(slots.size() - 1);
+}
+
+double distanceBetween(const RobotPose& pose, Vec2 p) { return std::hypot(p.x - pose.x, p.y - pose.y); }
+
+/// Passes every subgoal the agent is within tolerance of (several at once if so),
+/// recording SubgoalReached / GoalReached events.
+void passReachedSubgoals(AgentSlot& agent, AgentId id, std::vector<NavEvent>& events) {
+  while (agent.subgoalIndex < agent.subgoals.size()) {
+    const bool isFinal = agent.subgoalIndex + 1 == agent.subgoals.size();
+    if (!subgoalReached(distanceBetween(agent.pose, agent.subgoals[agent.subgoalIndex]), isFinal,
+                        agent.def.arbitration))
+      return;
+    NavEvent event;
+    event.kind = isFinal ? NavEventKind::GoalReached : NavEventKind::SubgoalReached;
+    event.agent = id;
+    event.userData = agent.def.userData;
+    event.subgoalIndex = agent.subgoalIndex;
+    events.push_back(event);
+    ++agent.subgoalIndex;
+  }
+  agent.status = AgentStatus::Arrived;
+  agent.action.reset();
+}
+
+double remainingDistance(const AgentSlot& agent) {
+  if (agent.subgoalIndex >= agent.subgoals.size()) return 0.0;
+  double total = distanceBetween(agent.pose, agent.subgoals[agent.subgoalIndex]);
+  for (std::size_t i = agent.subgoalIndex + 1; i < agent.subgoals.size(); ++i)
+    total += std::hypot(agent.subgoals[i].x - agent.subgoals[i - 1].x, agent.subgoals[i].y - agent.subgoals[i - 1].y);
+  return total;
+}
+
+/// Checks an agent's settings against the world; the fixed step count of a decision.
+Result<int> stepsPerDecision(const AgentDef& def, const NavWorldDef& world) {
+  if (Status s = def.robot.validate(); !s) return Error{"NavWorld::addAgent: AgentDef.robot: " + s.message()};
+  if (Status s = def.arbitration.validate(); !s)
+    return Error{"NavWorld::addAgent: AgentDef.arbitration: " + s.message()};
+  if (!std::isfinite(def.pose.x) || !std::isfinite(def.pose.y) || !std::isfinite(def.pose.theta))
+    return Error{"NavWorld::addAgent: AgentDef.pose is not finite; give world coordinates and a heading in radians"};
+  const double ratio = def.robot.decisionInterval / world.fixedStepSeconds;
+  const double steps = std::round(ratio);
+  if (steps < 1.0 || std::abs(ratio - steps) > 1e-9 * steps)
+    return Error{"NavWorld::addAgent: AgentDef.robot.decisionInterval " + number(def.robot.decisionInterval) +
+                 " s is not a whole number of the world's fixed steps (" + number(world.fixedStepSeconds) +
+                 " s); use a multiple of NavWorldDef.fixedStepSeconds"};
+  return static_cast<int>(steps);
+}
+
+}  // namespace
+
+// --- settings and names ------------------------------------------------------------
+
+Status NavWorldDef::validate() const {
+  if (!(std::isfinite(fixedStepSeconds) && fixedStepSeconds > 0.0 && fixedStepSeconds <= 10.0))
+    return Error{"NavWorldDef.fixedStepSeconds is " + number(fixedStepSeconds) +
+                 "; expected seconds in (0, 10] (default 0.1, the paper's control step)"};
+  if (maxFixedStepsPerCall < 1 || maxFixedStepsPerCall > 1000000)
+    return Error{"NavWorldDef.maxFixedStepsPerCall is " + std::to_string(maxFixedStepsPerCall) +
+                 "; expected 1 to 1000000 (default 5)"};
+  if (snapRadius < 0 || snapRadius > 64)
+    return Error{"NavWorldDef.snapRadius is " + std::to_string(snapRadius) + "; expected 0 to 64 cells (default " +
+                 std::to_string(kDefaultSnapRadius) + ")"};
+  return {};
+}
+
+const char* agentStatusName(AgentStatus status) {
+  switch (status) {
+    case AgentStatus::Idle: return "idle";
+    case AgentStatus::Moving: return "moving";
+    case AgentStatus::Arrived: return "arrived";
+    case AgentStatus::Unreachable: return "unreachable";
+  }
+  return "unknown";
+}
+
+const char* navEventKindName(NavEventKind kind) {
+  switch (kind) {
+    case NavEventKind::SubgoalReached: return "subgoal reached";
+    case NavEventKind::GoalReached: return "goal reached";
+    case NavEventKind::PathNotFound: return "path not found";
+    case NavEventKind::BlockedMove: return "blocked move";
+  }
+  return "unknown";
+}
+
+// --- the world ---------------------------------------------------------------------
+
+Result<NavWorld> NavWorld::create(std::shared_ptr<const NavAsset> asset, const NavWorldDef& def) {
+  if (!asset) return Error{"NavWorld::create: the asset is null; load one with NavAsset::loadFile"};
+  if (Status s = def.validate(); !s) return Error{"NavWorld::create: " + s.message()};
+  if (asset->grid().cellCount() == 0)
+    return Error{"NavWorld::create: the asset is empty; load a baked level (.nav) first"};
+  // The sensors take D_max from the OA policy's basis (the one range it was trained for).
+  SensorSettings sensorSettings;
+  const Policy& oa = asset->oaPolicy().policy;
+  if (!oa.basisSpec().inputs.empty()) sensorSettings.range = oa.basisSpec().inputs.front().scale;
+  Result<RangeSensors> sensors = RangeSensors::create(sensorSettings);
+  if (!sensors) return Error{"NavWorld::create: the asset's OA policy: " + sensors.message()};
+  auto state = std::make_unique<NavWorldState>(std::move(asset), def, std::move(*sensors));
+  const detail::DecisionParts parts{&state->sensors, &state->asset->saPolicy().policy, &oa, {}};
+  if (Status s = detail::checkDecisionParts(parts, "NavWorld::create"); !s) return s.error();
+  state->tag = nextWorldTag();
+  state->fixedStepNanoseconds = std::llround(def.fixedStepSeconds * 1e9);
+  return NavWorld(std::move(state));
+}
+
+NavWorld::NavWorld(std::unique_ptr<NavWorldState> state) : state_(std::move(state)) {}
+NavWorld::~NavWorld() = default;
+NavWorld::NavWorld(NavWorld&&) noexcept = default;
+NavWorld& NavWorld::operator=(NavWorld&&) noexcept = default;
+
+const NavAsset& NavWorld::asset() const { return *state_->asset; }
+const NavWorldDef& NavWorld::def() const { return state_->def; }
+const PhysicsScene& NavWorld::scene() const { return state_->scene; }
+double NavWorld::simulatedSeconds() const {
+  return static_cast<double>(state_->fixedStepsRun) * state_->def.fixedStepSeconds;
+}
+
+// --- agents ------------------------------------------------------------------------
+
+Result<AgentId> NavWorld::addAgent(const AgentDef& def) {
+  NavWorldState& w = *state_;
+  Result<int> steps = stepsPerDecision(def, w.def);
+  if (!steps) return steps.error();
+  const Vec2 centre{def.pose.x, def.pose.y};
+  if (const std::optional<DiskContact> contact = w.scene.diskOverlap(centre, def.robot.radius))
+    return Error{"NavWorld::addAgent: the agent's disk (radius " + number(def.robot.radius) + ") at (" +
+                 number(centre.x) + ", " + number(centre.y) + ") overlaps " + bodyKindName(contact->kind) +
+                 "; place it on free ground"};
+  Result<BodyId> body = w.scene.addAgent(def.robot.radius, centre);
+  if (!body) return Error{"NavWorld::addAgent: " + body.message()};
+  const std::uint32_t index = takeSlot(w.agents, w.freeAgents);
+  AgentSlot& agent = w.agents[index];
+  agent.alive = true;
+  agent.def = def;
+  agent.parts = {&w.sensors, &w.asset->saPolicy().policy,
+                 def.useObstacleAvoidance ? &w.asset->oaPolicy().policy : nullptr, def.arbitration};
+  agent.body = *body;
+  agent.pose = def.pose;
+  agent.previousPose = def.pose;
+  agent.stepsPerDecision = *steps;
+  ++w.agentCount;
+  return AgentId{index + 1, agent.generation, w.tag};
+}
+
+Status NavWorld::removeAgent(AgentId id) {
+  NavWorldState& w = *state_;
+  AgentSlot* agent = liveSlot(w.agents, w.tag, id);
+  if (!agent) return staleAgent("removeAgent");
+  (void)w.scene.remove(agent->body);
+  const std::uint16_t generation = agent->generation;
+  *agent = AgentSlot{};
+  agent->generation = static_cast<std::uint16_t>(generation + 1);
+  w.freeAgents.push_back(id.index1 - 1);
+  --w.agentCount;
+  return {};
+}
+
+bool NavWorld::isValid(AgentId id) const { return liveSlot(state_->agents, state_->tag, id) != nullptr; }
+std::size_t NavWorld::agentCount() const { return state_->agentCount; }
+
+namespace {
+
+/// Plans agent from its pose to goal; fills its subgoals and status.
+GoalPlan plan(NavWorldState& w, AgentSlot& agent, AgentId id, Vec2 goal) {
+  const Grid& planning = w.asset->planningGrid();
+  GoalPlan result;
+  result.pathStatus = w.asset->findPath(planning.worldToCell({agent.pose.x, agent.pose.y}), planning.worldToCell(goal),
+                                        w.query, w.path, w.def.snapRadius);
+  agent.subgoals.clear();
+  agent.subgoalIndex = 0;
+  agent.action.reset();
+  agent.stepsUntilDecision = 0;
+  agent.decisions = agent.actionChanges = agent.blockedMoves = 0;
+  if (!w.path.found()) {
+    agent.status = AgentStatus::Unreachable;
+    result.status = AgentStatus::Unreachable;
+    NavEvent event;
+    event.kind = NavEventKind::PathNotFound;
+    event.agent = id;
+    event.userData = agent.def.userData;
+    w.pendingEvents.push_back(event);
+    return result;
+  }
+  result.startSnapped = w.path.startSnapped;
+  result.goalSnapped = w.path.goalSnapped;
+  // Subgoals: the waypoints after the start cell, as cell centres; the final one is the
+  // goal point itself unless it had to snap (then the centre of the cell it snapped to).
+  const std::vector<Cell>& waypoints = w.path.waypoints;
+  for (std::size_t i = 1; i + 1 < waypoints.size(); ++i)
+    agent.subgoals.push_back(planning.cellCenter(waypoints[i].x, waypoints[i].y));
+  agent.goal = w.path.goalSnapped ? planning.cellCenter(w.path.goal.x, w.path.goal.y) : goal;
+  agent.subgoals.push_back(agent.goal);
+  result.goal = agent.goal;
+  result.subgoalCount = agent.subgoals.size();
+  result.pathLength = remainingDistance(agent);
+  agent.status = AgentStatus::Moving;
+  passReachedSubgoals(agent, id, w.pendingEvents);
+  result.status = agent.status;
+  return result;
+}
+
+}  // namespace
+
+Result<GoalPlan> NavWorld::setGoal(AgentId id, Vec2 goal) {
+  NavWorldState& w = *state_;
+  AgentSlot* agent = liveSlot(w.agents, w.tag, id);
+  if (!agent) return staleAgent("setGoal");
+  if (!std::isfinite(goal.x) || !std::isfinite(goal.y))
+    return Error{"NavWorld::setGoal: the goal is not finite; give world coordinates"};
+  agent->hasGoal = true;
+  agent->requestedGoal = goal;
+  return plan(w, *agent, id, goal);
+}
+
+Status NavWorld::clearGoal(AgentId id) {
+  AgentSlot* agent = liveSlot(state_->agents, state_->tag, id);
+  if (!agent) return staleAgent("clearGoal");
+  agent->status = AgentStatus::Idle;
+  agent->hasGoal = false;
+  agent->subgoals.clear();
+  agent->subgoalIndex = 0;
+  agent->action.reset();
+  return {};
+}
+
+Result<AgentStatus> NavWorld::teleport(AgentId id, RobotPose pose) {
+  NavWorldState& w = *state_;
+  AgentSlot* agent = liveSlot(w.agents, w.tag, id);
+  if (!agent) return staleAgent("teleport");
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta))
+    return Error{"NavWorld::teleport: the pose is not finite; give world coordinates and a heading in radians"};
+  if (const std::optional<DiskContact> contact =
+          w.scene.diskOverlap({pose.x, pose.y}, agent->def.robot.radius, agent->body))
+    return Error{"NavWorld::teleport: the agent's disk at (" + number(pose.x) + ", " + number(pose.y) +
+                 ") would overlap " + bodyKindName(contact->kind) + "; pick free ground"};
+  if (Status s = w.scene.move(agent->body, {{pose.x, pose.y}, 0.0}); !s)
+    return Error{"NavWorld::teleport: " + s.message(), ErrorCode::Internal};
+  agent->pose = pose;
+  agent->previousPose = pose;
+  if (agent->hasGoal) return plan(w, *agent, id, agent->requestedGoal).status;
+  return agent->status;
+}
+
+Result<AgentState> NavWorld::agent(AgentId id) const {
+  const NavWorldState& w = *state_;
+  const AgentSlot* agent = liveSlot(w.agents, w.tag, id);
+  if (!agent) return staleAgent("agent");
+  AgentState s;
+  s.pose = agent->pose;
+  s.previousPose = agent->previousPose;
+  s.velocity = agent->action ? twist(wheelSpeeds(*agent->action), agent->def.robot) : Twist{};
+  s.action = agent->action;
+  s.mdp = agent->mdp;
+  s.status = agent->status;
+  s.subgoals = agent->subgoals;
+  s.subgoalIndex = agent->subgoalIndex;
+  s.remainingDistance = remainingDistance(*agent);
+  s.decisions = agent->decisions;
+  s.actionChanges = agent->actionChanges;
+  s.blockedMoves = agent->blockedMoves;
+  s.userData = agent->def.userData;
+  return s;
+}
+
+// --- obstacles -----------------------------------------------------------------------
+
+Result<ObstacleId> NavWorld::addObstacle(const ObstacleShape& shape, Placement placement) {
+  NavWorldState& w = *state_;
+  Result<BodyId> body = w.scene.addObstacle(shape, placement);
+  if (!body) return Error{"NavWorld::addObstacle: " + body.message()};
+  const std::uint32_t index = takeSlot(w.obstacles, w.freeObstacles);
+  ObstacleSlot& obstacle = w.obstacles[index];
+  obstacle.alive = true;
+  obstacle.body = *body;
+  ++w.obstacleCount;
+  return ObstacleId{index + 1, obstacle.generation, w.tag};
+}
+
+Status NavWorld::moveObstacle(ObstacleId id, Placement placement) {
+  ObstacleSlot* obstacle = liveSlot(state_->obstacles, state_->tag, id);
+  if (!obstacle) return staleObstacle("moveObstacle");
+  if (Status s = state_->scene.move(obstacle->body, placement); !s)
+    return Error{"NavWorld::moveObstacle: " + s.message()};
+  return {};
+}
+
+Status NavWorld::removeObstacle(ObstacleId id) {
+  NavWorldState& w = *state_;
+  ObstacleSlot* obstacle = liveSlot(w.obstacles, w.tag, id);
+  if (!obstacle) return staleObstacle("removeObstacle");
+  (void)w.scene.remove(obstacle->body);
+  obstacle->alive = false;
+  obstacle->body = {};
+  obstacle->generation = static_cast<std::uint16_t>(obstacle->generation + 1);
+  w.freeObstacles.push_back(id.index1 - 1);
+  --w.obstacleCount;
+  return {};
+}
+
+bool NavWorld::isValid(ObstacleId id) const { return liveSlot(state_->obstacles, state_->tag, id) != nullptr; }
+std::size_t NavWorld::obstacleCount() const { return state_->obstacleCount; }
+
+// --- stepping --------------------------------------------------------------------------
+
+namespace {
+
+/// One fixed step: decisions first (on a scene nothing writes), then every moving agent
+/// in slot order holds its action for one step, unless that would overlap something.
+void runFixedStep(NavWorldState& w) {
+  w.deciding.clear();
+  for (std::uint32_t i = 0; i < w.agents.size(); ++i) {
+    const AgentSlot& agent = w.agents[i];
+    if (agent.alive && agent.status == AgentStatus::Moving && agent.stepsUntilDecision == 0) w.deciding.push_back(i);
+  }
+  for (std::uint32_t i : w.deciding) {
+    AgentSlot& agent = w.agents[i];
+    const Vec2* subgoal = &agent.subgoals[agent.subgoalIndex];
+    const LocalDecision d =
+        detail::decide(w.scene, agent.parts, agent.pose, subgoal, agent.subgoalIndex, agent.action, agent.body);
+    if (agent.action && *agent.action != d.action) ++agent.actionChanges;
+    agent.action = d.action;
+    agent.mdp = d.mdp;
+    ++agent.decisions;
+    agent.stepsUntilDecision = agent.stepsPerDecision;
+  }
+  const double dt = w.def.fixedStepSeconds;
+  for (std::uint32_t i = 0; i < w.agents.size(); ++i) {
+    AgentSlot& agent = w.agents[i];
+    if (!agent.alive || agent.status != AgentStatus::Moving) continue;
+    const AgentId id{i + 1, agent.generation, w.tag};
+    agent.previousPose = agent.pose;
+    const RobotPose next = stepPose(agent.pose, *agent.action, dt, agent.def.robot);
+    --agent.stepsUntilDecision;
+    if (const std::optional<DiskContact> contact =
+            w.scene.diskOverlap({next.x, next.y}, agent.def.robot.radius, agent.body)) {
+      NavEvent event;
+      event.kind = NavEventKind::BlockedMove;
+      event.agent = id;
+      event.userData = agent.def.userData;
+      event.subgoalIndex = agent.subgoalIndex;
+      event.blockedBy = contact->kind;
+      w.events.push_back(event);
+      ++agent.blockedMoves;
+      agent.stepsUntilDecision = 0;  // decide again from the last free pose
+      continue;
+    }
+    (void)w.scene.move(agent.body, {{next.x, next.y}, 0.0});  // a live body: cannot fail
+    agent.pose = next;
+    agent.movedInCall = w.stepCalls;
+    passReachedSubgoals(agent, id, w.events);
+  }
+  ++w.fixedStepsRun;
+}
+
+}  // namespace
+
+Result<NavStepInfo> NavWorld::step(double frameSeconds) {
+  NavWorldState& w = *state_;
+  if (!std::isfinite(frameSeconds) || frameSeconds < 0.0 || frameSeconds > 1e6)
+    return Error{"NavWorld::step: frameSeconds is " + number(frameSeconds) +
+                 "; expected the frame's duration in seconds, 0 to 1e6"};
+  w.events.clear();
+  w.moved.clear();
+  w.events.insert(w.events.end(), w.pendingEvents.begin(), w.pendingEvents.end());
+  w.pendingEvents.clear();
+  // Whole nanoseconds: the same total time gives the same number of fixed steps, whatever
+  // the frames it came in.
+  w.accumulatedNanoseconds += std::llround(frameSeconds * 1e9);
+  NavStepInfo info;
+  while (w.accumulatedNanoseconds >= w.fixedStepNanoseconds) {
+    if (info.fixedSteps == w.def.maxFixedStepsPerCall) {
+      info.droppedSeconds =
+          static_cast<double>(w.accumulatedNanoseconds - w.accumulatedNanoseconds % w.fixedStepNanoseconds) * 1e-9;
+      w.accumulatedNanoseconds %= w.fixedStepNanoseconds;
+      break;
+    }
+    w.accumulatedNanoseconds -= w.fixedStepNanoseconds;
+    runFixedStep(w);
+    ++info.fixedSteps;
+  }
+  // Once per agent, in slot order, however many fixed steps moved it.
+  for (std::uint32_t i = 0; i < w.agents.size(); ++i)
+    if (w.agents[i].alive && w.agents[i].movedInCall == w.stepCalls)
+      w.moved.push_back(AgentId{i + 1, w.agents[i].generation, w.tag});
+  ++w.stepCalls;
+  info.alpha = static_cast<double>(w.accumulatedNanoseconds) / static_cast<double>(w.fixedStepNanoseconds);
+  return info;
+}
+
+Span<const NavEvent> NavWorld::events() const { return state_->events; }
+Span<const AgentId> NavWorld::movedAgents() const { return state_->moved; }
+
+}  // namespace sgrl
