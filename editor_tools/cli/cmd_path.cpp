@@ -15,6 +15,7 @@
 
 #include "command.h"
 #include "map_source.h"
+#include "point_text.h"
 #include "sgrl/nav_asset.h"
 #include "sgrl/subgoal_graph.h"
 #include "sgrl/subgoal_hierarchy.h"
@@ -35,22 +36,6 @@ struct PathOptions {
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-std::optional<Vec2> parsePoint(const std::string& text) {
-  const auto comma = text.find(',');
-  if (comma == std::string::npos) return std::nullopt;
-  try {
-    std::size_t used = 0;
-    const std::string xs = text.substr(0, comma), ys = text.substr(comma + 1);
-    const double x = std::stod(xs, &used);
-    if (used != xs.size()) return std::nullopt;
-    const double y = std::stod(ys, &used);
-    if (used != ys.size() || !std::isfinite(x) || !std::isfinite(y)) return std::nullopt;
-    return Vec2{x, y};
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
 }
 
 nlohmann::json cellJson(Cell c) { return nlohmann::json::array({c.x, c.y}); }
