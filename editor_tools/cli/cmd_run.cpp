@@ -30,6 +30,7 @@ struct RunOptions {
   double heading = 0.0;
   double maxSeconds = 0.0;
   bool saOnly = false;
+  std::string replan = "on";
   bool json = false;
   std::string trajectoryPath;
 };
@@ -70,6 +71,8 @@ int run(const RunOptions& options) {
   if (!std::isfinite(options.heading)) return badInput("--heading is not valid; expected radians CCW from +x");
   if (!(options.maxSeconds >= 0.0) || !std::isfinite(options.maxSeconds))
     return badInput("--max-seconds is not valid; expected simulated seconds > 0 (0: from the plan's length)");
+  if (options.replan != "on" && options.replan != "off")
+    return badInput("--replan '" + options.replan + "' is not valid; expected on or off");
   Result<NavAsset> loaded = NavAsset::loadFile(options.level);
   if (!loaded) return badInput(loaded.message());
   auto asset = std::make_shared<const NavAsset>(std::move(*loaded));
@@ -80,6 +83,7 @@ int run(const RunOptions& options) {
   AgentDef def;
   def.pose = {from->x, from->y, options.heading};
   def.useObstacleAvoidance = !options.saOnly;
+  def.replanWhenStuck = options.replan == "on";
   Result<AgentId> agent = world.addAgent(def);
   if (!agent) return badInput("--from " + options.from + ": " + agent.message());
   Result<GoalPlan> plan = world.setGoal(*agent, *to);
@@ -144,13 +148,14 @@ int run(const RunOptions& options) {
   report["length_ratio"] = ssgLength > 0.0 ? trajectoryLength / ssgLength : 0.0;
   report["action_switching_frequency"] = switching;
   report["h_time_us"] = hTimeUs;
-  report["replans"] = 0;
+  report["replans"] = state.replans;
   report["trajectory_sha256"] = tools::sha256Hex(trajectoryBytes);
   if (options.json) {
     std::printf("%s\n", report.dump(2).c_str());
   } else {
-    std::printf("result:     %s after %.1f s (limit %.1f s), %zu decisions, %zu blocked moves\n",
-                agentStatusName(state.status), world.simulatedSeconds(), limit, state.decisions, state.blockedMoves);
+    std::printf("result:     %s after %.1f s (limit %.1f s), %zu decisions, %zu blocked moves, %zu re-plans\n",
+                agentStatusName(state.status), world.simulatedSeconds(), limit, state.decisions, state.blockedMoves,
+                state.replans);
     std::printf("length:     trajectory %.3f, SSG path %.3f world units (ratio %.3f)\n", trajectoryLength, ssgLength,
                 report["length_ratio"].get<double>());
     std::printf("switching:  %.3f (%zu changes in %zu decisions)\n", switching, state.actionChanges, state.decisions);
@@ -172,10 +177,14 @@ const CommandRegistration registration{
                      "Simulated time limit in seconds (0: 60 + 8 s per world unit of the plan)")
           ->capture_default_str();
       sub.add_flag("--sa-only", options->saOnly, "Drive with the SA policy alone (the paper's baseline)");
+      sub.add_option("--replan", options->replan,
+                     "on: a stuck agent (10 s without progress) plans again once from where it is; off: it stops, "
+                     "as in the paper")
+          ->capture_default_str();
       sub.add_flag("--json", options->json, "Print the report as JSON");
       sub.add_option("--trajectory", options->trajectoryPath, "Write the trajectory as CSV (t,x,y,theta per 0.1 s)");
       sub.footer(
-          "Exit status: 0 when the agent arrives, 1 when it does not within the limit, 2 on bad input.\n"
+          "Exit status: 0 when the agent arrives, 1 when it does not (stuck, or out of time), 2 on bad input.\n"
           "Example: sgrl run office.nav --from 3.5,3.5 --to 46.5,46.5");
       return [options] { return run(*options); };
     }};

@@ -120,8 +120,19 @@ struct AgentDef {
   ArbitrationSettings arbitration{};
   /// False: the SA policy alone drives the agent (the paper's "SA only" baseline).
   bool useObstacleAvoidance = true;
+  /// Seconds without progress towards the current subgoal after which the agent counts
+  /// as stuck; finite, > 0. Progress: getting at least kProgressDistance closer to the
+  /// subgoal than it has been since it started on it.
+  double stuckSeconds = 10.0;
+  /// When stuck: plan again from where the agent is, once (a Replanned event); stuck
+  /// again without reaching a subgoal meanwhile: status Stuck and a Stuck event. False:
+  /// stuck at once, as in the paper, which never re-plans.
+  bool replanWhenStuck = true;
   /// Handed back in every event of this agent.
   std::uint64_t userData = 0;
+
+  /// World units of approach towards the current subgoal that count as progress.
+  static constexpr double kProgressDistance = 0.1;
 };
 
 enum class AgentStatus : std::uint8_t {
@@ -129,9 +140,10 @@ enum class AgentStatus : std::uint8_t {
   Moving,       ///< following its plan
   Arrived,      ///< within the final tolerance of its goal
   Unreachable,  ///< setGoal found no path (start or goal blocked beyond the snap radius, or not connected)
+  Stuck,        ///< no progress for AgentDef::stuckSeconds, after the one re-plan (if allowed); stopped
 };
 
-/// "idle", "moving", "arrived", "unreachable".
+/// "idle", "moving", "arrived", "unreachable", "stuck".
 const char* agentStatusName(AgentStatus status);
 
 /// What setGoal planned.
@@ -159,6 +171,7 @@ struct AgentState {
   std::size_t decisions = 0;       ///< decisions taken since the goal was set
   std::size_t actionChanges = 0;   ///< decisions whose action differed from the one before
   std::size_t blockedMoves = 0;    ///< fixed steps refused since the goal was set
+  std::size_t replans = 0;         ///< plans made again because the agent was stuck, since setGoal
   std::uint64_t userData = 0;
 };
 
@@ -167,9 +180,11 @@ enum class NavEventKind : std::uint8_t {
   GoalReached,     ///< the final goal was reached; exactly once per setGoal
   PathNotFound,    ///< setGoal found no path (sent with the next step's events)
   BlockedMove,     ///< a fixed step's move would have overlapped something and was not taken
+  Replanned,       ///< the agent was stuck and planned again from where it is
+  Stuck,           ///< the agent was stuck (again) and stopped: status Stuck
 };
 
-/// "subgoal reached", "goal reached", "path not found", "blocked move".
+/// "subgoal reached", "goal reached", "path not found", "blocked move", "replanned", "stuck".
 const char* navEventKindName(NavEventKind kind);
 
 struct NavEvent {

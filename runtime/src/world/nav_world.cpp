@@ -36,6 +36,12 @@ struct AgentSlot {
   std::size_t actionChanges = 0;
   std::size_t blockedMoves = 0;
   std::int64_t movedInCall = -1;  ///< the step() call in which the pose last changed
+  // Stuck detection (AgentDef::stuckSeconds): the closest approach to the current subgoal.
+  std::size_t progressSubgoal = 0;
+  double closestApproach = std::numeric_limits<double>::infinity();
+  double secondsWithoutProgress = 0.0;
+  bool replannedSinceProgress = false;
+  std::size_t replans = 0;
 };
 
 struct ObstacleSlot {
@@ -136,6 +142,16 @@ std::uint32_t takeSlot(std::vector<Slot>& slots, std::vector<std::uint32_t>& fre
   return static_cast<std::uint32_t>(slots.size() - 1);
 }
 
+/// An event of agent, at its current subgoal index.
+NavEvent eventOf(NavEventKind kind, const AgentSlot& agent, AgentId id) {
+  NavEvent event;
+  event.kind = kind;
+  event.agent = id;
+  event.userData = agent.def.userData;
+  event.subgoalIndex = agent.subgoalIndex;
+  return event;
+}
+
 double distanceBetween(const RobotPose& pose, Vec2 p) { return std::hypot(p.x - pose.x, p.y - pose.y); }
 
 /// Passes every subgoal the agent is within tolerance of (several at once if so),
@@ -146,12 +162,7 @@ void passReachedSubgoals(AgentSlot& agent, AgentId id, std::vector<NavEvent>& ev
     if (!subgoalReached(distanceBetween(agent.pose, agent.subgoals[agent.subgoalIndex]), isFinal,
                         agent.def.arbitration))
       return;
-    NavEvent event;
-    event.kind = isFinal ? NavEventKind::GoalReached : NavEventKind::SubgoalReached;
-    event.agent = id;
-    event.userData = agent.def.userData;
-    event.subgoalIndex = agent.subgoalIndex;
-    events.push_back(event);
+    events.push_back(eventOf(isFinal ? NavEventKind::GoalReached : NavEventKind::SubgoalReached, agent, id));
     ++agent.subgoalIndex;
   }
   agent.status = AgentStatus::Arrived;
@@ -173,6 +184,9 @@ Result<int> stepsPerDecision(const AgentDef& def, const NavWorldDef& world) {
     return Error{"NavWorld::addAgent: AgentDef.arbitration: " + s.message()};
   if (!std::isfinite(def.pose.x) || !std::isfinite(def.pose.y) || !std::isfinite(def.pose.theta))
     return Error{"NavWorld::addAgent: AgentDef.pose is not finite; give world coordinates and a heading in radians"};
+  if (!(std::isfinite(def.stuckSeconds) && def.stuckSeconds > 0.0))
+    return Error{"NavWorld::addAgent: AgentDef.stuckSeconds is " + number(def.stuckSeconds) +
+                 "; expected seconds > 0 (default 10)"};
   const double ratio = def.robot.decisionInterval / world.fixedStepSeconds;
   const double steps = std::round(ratio);
   if (steps < 1.0 || std::abs(ratio - steps) > 1e-9 * steps)
@@ -205,6 +219,7 @@ const char* agentStatusName(AgentStatus status) {
     case AgentStatus::Moving: return "moving";
     case AgentStatus::Arrived: return "arrived";
     case AgentStatus::Unreachable: return "unreachable";
+    case AgentStatus::Stuck: return "stuck";
   }
   return "unknown";
 }
@@ -215,6 +230,8 @@ const char* navEventKindName(NavEventKind kind) {
     case NavEventKind::GoalReached: return "goal reached";
     case NavEventKind::PathNotFound: return "path not found";
     case NavEventKind::BlockedMove: return "blocked move";
+    case NavEventKind::Replanned: return "replanned";
+    case NavEventKind::Stuck: return "stuck";
   }
   return "unknown";
 }
@@ -307,15 +324,13 @@ GoalPlan plan(NavWorldState& w, AgentSlot& agent, AgentId id, Vec2 goal) {
   agent.subgoalIndex = 0;
   agent.action.reset();
   agent.stepsUntilDecision = 0;
-  agent.decisions = agent.actionChanges = agent.blockedMoves = 0;
+  agent.progressSubgoal = 0;
+  agent.closestApproach = std::numeric_limits<double>::infinity();
+  agent.secondsWithoutProgress = 0.0;
   if (!w.path.found()) {
     agent.status = AgentStatus::Unreachable;
     result.status = AgentStatus::Unreachable;
-    NavEvent event;
-    event.kind = NavEventKind::PathNotFound;
-    event.agent = id;
-    event.userData = agent.def.userData;
-    w.pendingEvents.push_back(event);
+    w.pendingEvents.push_back(eventOf(NavEventKind::PathNotFound, agent, id));
     return result;
   }
   result.startSnapped = w.path.startSnapped;
@@ -346,6 +361,8 @@ Result<GoalPlan> NavWorld::setGoal(AgentId id, Vec2 goal) {
     return Error{"NavWorld::setGoal: the goal is not finite; give world coordinates"};
   agent->hasGoal = true;
   agent->requestedGoal = goal;
+  agent->decisions = agent->actionChanges = agent->blockedMoves = agent->replans = 0;
+  agent->replannedSinceProgress = false;
   return plan(w, *agent, id, goal);
 }
 
@@ -395,6 +412,7 @@ Result<AgentState> NavWorld::agent(AgentId id) const {
   s.decisions = agent->decisions;
   s.actionChanges = agent->actionChanges;
   s.blockedMoves = agent->blockedMoves;
+  s.replans = agent->replans;
   s.userData = agent->def.userData;
   return s;
 }
@@ -441,6 +459,42 @@ std::size_t NavWorld::obstacleCount() const { return state_->obstacleCount; }
 
 namespace {
 
+/// Stuck detection after the agent's fixed step: progress is a new closest approach to
+/// the current subgoal by kProgressDistance, or a new subgoal.
+void checkProgress(NavWorldState& w, AgentSlot& agent, AgentId id) {
+  if (agent.status != AgentStatus::Moving) return;
+  const double distance = distanceBetween(agent.pose, agent.subgoals[agent.subgoalIndex]);
+  if (agent.subgoalIndex != agent.progressSubgoal) {
+    agent.progressSubgoal = agent.subgoalIndex;
+    agent.replannedSinceProgress = false;
+    agent.closestApproach = distance;
+    agent.secondsWithoutProgress = 0.0;
+    return;
+  }
+  if (distance <= agent.closestApproach - AgentDef::kProgressDistance) {
+    agent.closestApproach = distance;
+    agent.secondsWithoutProgress = 0.0;
+    return;
+  }
+  agent.secondsWithoutProgress += w.def.fixedStepSeconds;
+  if (agent.secondsWithoutProgress < agent.def.stuckSeconds) return;
+  if (agent.def.replanWhenStuck && !agent.replannedSinceProgress) {
+    agent.replannedSinceProgress = true;
+    ++agent.replans;
+    w.events.push_back(eventOf(NavEventKind::Replanned, agent, id));
+    const std::size_t pending = w.pendingEvents.size();
+    plan(w, agent, id, agent.requestedGoal);
+    // Events of the new plan (no path, or already there) belong to this step.
+    w.events.insert(w.events.end(), w.pendingEvents.begin() + static_cast<std::ptrdiff_t>(pending),
+                    w.pendingEvents.end());
+    w.pendingEvents.resize(pending);
+    return;
+  }
+  agent.status = AgentStatus::Stuck;
+  agent.action.reset();
+  w.events.push_back(eventOf(NavEventKind::Stuck, agent, id));
+}
+
 /// One fixed step: decisions first (on a scene nothing writes), then every moving agent
 /// in slot order holds its action for one step, unless that would overlap something.
 void runFixedStep(NavWorldState& w) {
@@ -470,21 +524,19 @@ void runFixedStep(NavWorldState& w) {
     --agent.stepsUntilDecision;
     if (const std::optional<DiskContact> contact =
             w.scene.diskOverlap({next.x, next.y}, agent.def.robot.radius, agent.body)) {
-      NavEvent event;
-      event.kind = NavEventKind::BlockedMove;
-      event.agent = id;
-      event.userData = agent.def.userData;
-      event.subgoalIndex = agent.subgoalIndex;
+      NavEvent event = eventOf(NavEventKind::BlockedMove, agent, id);
       event.blockedBy = contact->kind;
       w.events.push_back(event);
       ++agent.blockedMoves;
       agent.stepsUntilDecision = 0;  // decide again from the last free pose
+      checkProgress(w, agent, id);
       continue;
     }
     (void)w.scene.move(agent.body, {{next.x, next.y}, 0.0});  // a live body: cannot fail
     agent.pose = next;
     agent.movedInCall = w.stepCalls;
     passReachedSubgoals(agent, id, w.events);
+    checkProgress(w, agent, id);
   }
   ++w.fixedStepsRun;
 }
