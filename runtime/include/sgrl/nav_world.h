@@ -248,8 +248,11 @@ class NavWorld {
 
   // --- obstacles ---------------------------------------------------------------------
   /// A run-time obstacle that every agent's sensors see from its next decision on.
-  /// Agents keep their plans (paper Figure 7). Errors: bad shape or placement.
+  /// Agents keep their plans (paper Figure 7). Errors: bad shape or placement, or an
+  /// obstacle that would overlap an agent (nothing is added then).
   Result<ObstacleId> addObstacle(const ObstacleShape& shape, Placement placement);
+  /// Teleports the obstacle. Errors: stale handle, bad placement, or a place where it
+  /// would overlap an agent (it stays where it was then).
   Status moveObstacle(ObstacleId obstacle, Placement placement);
   Status removeObstacle(ObstacleId obstacle);
   bool isValid(ObstacleId obstacle) const;

@@ -419,10 +419,32 @@ Result<AgentState> NavWorld::agent(AgentId id) const {
 
 // --- obstacles -----------------------------------------------------------------------
 
+namespace {
+
+/// The first agent whose disk overlaps something (after an obstacle was added or moved:
+/// agents overlap nothing else, so it is that obstacle); null if none.
+const AgentSlot* agentNowOverlapping(const NavWorldState& w) {
+  for (const AgentSlot& agent : w.agents)
+    if (agent.alive && w.scene.overlapsDisk({agent.pose.x, agent.pose.y}, agent.def.robot.radius, agent.body))
+      return &agent;
+  return nullptr;
+}
+
+Error obstacleOnAgent(const char* call, const AgentSlot& agent) {
+  return Error{std::string("NavWorld::") + call + ": the obstacle would overlap the agent at (" + number(agent.pose.x) +
+               ", " + number(agent.pose.y) + "); place it clear of the agents (agents never overlap anything)"};
+}
+
+}  // namespace
+
 Result<ObstacleId> NavWorld::addObstacle(const ObstacleShape& shape, Placement placement) {
   NavWorldState& w = *state_;
   Result<BodyId> body = w.scene.addObstacle(shape, placement);
   if (!body) return Error{"NavWorld::addObstacle: " + body.message()};
+  if (const AgentSlot* agent = agentNowOverlapping(w)) {
+    (void)w.scene.remove(*body);
+    return obstacleOnAgent("addObstacle", *agent);
+  }
   const std::uint32_t index = takeSlot(w.obstacles, w.freeObstacles);
   ObstacleSlot& obstacle = w.obstacles[index];
   obstacle.alive = true;
@@ -432,10 +454,15 @@ Result<ObstacleId> NavWorld::addObstacle(const ObstacleShape& shape, Placement p
 }
 
 Status NavWorld::moveObstacle(ObstacleId id, Placement placement) {
-  ObstacleSlot* obstacle = liveSlot(state_->obstacles, state_->tag, id);
+  NavWorldState& w = *state_;
+  ObstacleSlot* obstacle = liveSlot(w.obstacles, w.tag, id);
   if (!obstacle) return staleObstacle("moveObstacle");
-  if (Status s = state_->scene.move(obstacle->body, placement); !s)
-    return Error{"NavWorld::moveObstacle: " + s.message()};
+  const Placement before = *w.scene.placementOf(obstacle->body);
+  if (Status s = w.scene.move(obstacle->body, placement); !s) return Error{"NavWorld::moveObstacle: " + s.message()};
+  if (const AgentSlot* agent = agentNowOverlapping(w)) {
+    (void)w.scene.move(obstacle->body, before);  // back where it was: nothing changed
+    return obstacleOnAgent("moveObstacle", *agent);
+  }
   return {};
 }
 
