@@ -28,14 +28,16 @@ if(PROJECT_IS_TOP_LEVEL)
   set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
 endif()
 
-# Compiler options of sgrl's own targets (warnings, optionally -Werror and sanitizers),
-# linked privately by each of them, so they never reach a consumer's targets. MSVC's
-# equivalents are written out; nothing here runs MSVC, so they are untested.
+# Compiler options of sgrl's own targets (warnings, optionally -Werror and sanitizers,
+# and no fused multiply-add contraction, so that a build for a CPU with FMA rounds as
+# every other: docs/determinism.md), linked privately by each of them, so they never
+# reach a consumer's targets. MSVC's equivalents are written out; nothing here runs
+# MSVC, so they are untested.
 add_library(sgrl_warnings INTERFACE)
 if(MSVC)
-  target_compile_options(sgrl_warnings INTERFACE /W4 /permissive- $<$<BOOL:${SGRL_WERROR}>:/WX>)
+  target_compile_options(sgrl_warnings INTERFACE /W4 /permissive- /fp:precise /fp:contract- $<$<BOOL:${SGRL_WERROR}>:/WX>)
 else()
-  target_compile_options(sgrl_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SGRL_WERROR}>:-Werror>)
+  target_compile_options(sgrl_warnings INTERFACE -Wall -Wextra -ffp-contract=off $<$<BOOL:${SGRL_WERROR}>:-Werror>)
 endif()
 if(SGRL_SANITIZE)
   if(MSVC)

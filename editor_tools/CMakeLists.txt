@@ -35,6 +35,12 @@ endfunction()
 sgrl_tool_part(import LIBS sgrl::runtime nlohmann_json::nlohmann_json ZLIB::ZLIB zstd::libzstd_shared tinyxml2::tinyxml2 sgrl_stb)
 sgrl_tool_part(render LIBS sgrl::runtime sgrl_stb)
 sgrl_tool_part(train LIBS sgrl::runtime Eigen3::Eigen nlohmann_json::nlohmann_json sgrl_tools_import sgrl_tools_render)
+# Eigen sizes the blocks of its matrix products (and so the order of their sums) from the
+# CPU's cache sizes, read at run time: trained weights would differ in the 14th digit
+# between machines. Fixed sizes instead (those of the machine that trained the bundled
+# policies, which they reproduce bit for bit); PUBLIC so the tests run the same Eigen code.
+target_compile_definitions(sgrl_tools_train PUBLIC EIGEN_NO_CPUID EIGEN_DEFAULT_L1_CACHE_SIZE=49152
+  EIGEN_DEFAULT_L2_CACHE_SIZE=2097152 EIGEN_DEFAULT_L3_CACHE_SIZE=2097152)
 # Baking levels: needs SHA-256 (OpenSSL's libcrypto) and the bundled policies as data.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 sgrl_tool_part(bake LIBS sgrl::runtime nlohmann_json::nlohmann_json sgrl_tools_import sgrl_tools_train OpenSSL::Crypto)

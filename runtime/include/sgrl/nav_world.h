@@ -26,8 +26,12 @@
 // Handles: AgentId and ObstacleId are values (slot index + 1, generation, world tag);
 // all-zero is null. A null, removed or other world's handle is detected in every build
 // and answered with a StaleHandle error (or false from isValid), never a crash.
+// Generations and tags are 16-bit: a handle kept across 65,535 reuses of its slot, or
+// across 65,535 worlds, could alias.
 //
-// Events: after each step(), events() holds what happened in it, in order; movedAgents()
+// Events: after each step(), events() holds what happened in it, in order (PathNotFound
+// and an at-once GoalReached of setGoal come with the next step, unless the agent is
+// removed or given another goal first); movedAgents()
 // the agents whose pose changed (to sync renderers from one array). Both spans are valid
 // until the next call of step() or of any function that changes the world.
 //
@@ -113,6 +117,7 @@ struct AgentDef {
   RobotPose pose{};
   /// Kinematics, collision radius and decision timing (conventions 5). The decision
   /// interval must be a whole number of the world's fixed steps (5 x 0.1 s by default).
+  /// integrationStep is not used: agents move and are checked once per world fixed step.
   /// The radius should not exceed the asset's alert robot radius, for which its
   /// planning grid was made (a larger agent may find its plans too narrow).
   RobotSettings robot{};
@@ -223,8 +228,9 @@ class NavWorld {
   const PhysicsScene& scene() const;
 
   // --- agents ------------------------------------------------------------------
-  /// Adds an idle agent. Errors: invalid settings (naming the field), or a pose whose
-  /// disk overlaps the map, an obstacle or another agent (naming which).
+  /// Adds an idle agent. Errors: invalid settings (naming the field), a centre outside
+  /// the map, or a pose whose disk overlaps the map, an obstacle or another agent
+  /// (naming which).
   Result<AgentId> addAgent(const AgentDef& def);
   /// Removes the agent; its handle (and copies) become stale. StaleHandle error if it
   /// already is.

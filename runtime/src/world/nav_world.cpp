@@ -1,6 +1,7 @@
 // NavWorld: agents, obstacles and the fixed-step loop over one baked level (nav_world.h).
 #include "sgrl/nav_world.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -177,6 +178,14 @@ double remainingDistance(const AgentSlot& agent) {
   return total;
 }
 
+/// Forgets the events still queued for the next step about agent (it was removed, or
+/// got a new goal, so they no longer describe it).
+void dropQueuedEvents(NavWorldState& w, AgentId id) {
+  w.pendingEvents.erase(
+      std::remove_if(w.pendingEvents.begin(), w.pendingEvents.end(), [&](const NavEvent& e) { return e.agent == id; }),
+      w.pendingEvents.end());
+}
+
 /// Checks an agent's settings against the world; the fixed step count of a decision.
 Result<int> stepsPerDecision(const AgentDef& def, const NavWorldDef& world) {
   if (Status s = def.robot.validate(); !s) return Error{"NavWorld::addAgent: AgentDef.robot: " + s.message()};
@@ -276,6 +285,10 @@ Result<AgentId> NavWorld::addAgent(const AgentDef& def) {
   Result<int> steps = stepsPerDecision(def, w.def);
   if (!steps) return steps.error();
   const Vec2 centre{def.pose.x, def.pose.y};
+  // Outside the map is blocked (conventions 2); the scene's boundary frame is only so thick.
+  if (!w.scene.insideMap(centre))
+    return Error{"NavWorld::addAgent: the agent's centre (" + number(centre.x) + ", " + number(centre.y) +
+                 ") is outside the map; place it on free ground inside the level"};
   if (const std::optional<DiskContact> contact = w.scene.diskOverlap(centre, def.robot.radius))
     return Error{"NavWorld::addAgent: the agent's disk (radius " + number(def.robot.radius) + ") at (" +
                  number(centre.x) + ", " + number(centre.y) + ") overlaps " + bodyKindName(contact->kind) +
@@ -301,6 +314,7 @@ Status NavWorld::removeAgent(AgentId id) {
   AgentSlot* agent = liveSlot(w.agents, w.tag, id);
   if (!agent) return staleAgent("removeAgent");
   (void)w.scene.remove(agent->body);
+  dropQueuedEvents(w, id);
   const std::uint16_t generation = agent->generation;
   *agent = AgentSlot{};
   agent->generation = static_cast<std::uint16_t>(generation + 1);
@@ -359,6 +373,7 @@ Result<GoalPlan> NavWorld::setGoal(AgentId id, Vec2 goal) {
   if (!agent) return staleAgent("setGoal");
   if (!std::isfinite(goal.x) || !std::isfinite(goal.y))
     return Error{"NavWorld::setGoal: the goal is not finite; give world coordinates"};
+  dropQueuedEvents(w, id);
   agent->hasGoal = true;
   agent->requestedGoal = goal;
   agent->decisions = agent->actionChanges = agent->blockedMoves = agent->replans = 0;
@@ -369,6 +384,7 @@ Result<GoalPlan> NavWorld::setGoal(AgentId id, Vec2 goal) {
 Status NavWorld::clearGoal(AgentId id) {
   AgentSlot* agent = liveSlot(state_->agents, state_->tag, id);
   if (!agent) return staleAgent("clearGoal");
+  dropQueuedEvents(*state_, id);
   agent->status = AgentStatus::Idle;
   agent->hasGoal = false;
   agent->subgoals.clear();
@@ -383,6 +399,9 @@ Result<AgentStatus> NavWorld::teleport(AgentId id, RobotPose pose) {
   if (!agent) return staleAgent("teleport");
   if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta))
     return Error{"NavWorld::teleport: the pose is not finite; give world coordinates and a heading in radians"};
+  if (!w.scene.insideMap({pose.x, pose.y}))
+    return Error{"NavWorld::teleport: (" + number(pose.x) + ", " + number(pose.y) +
+                 ") is outside the map; pick free ground inside the level"};
   if (const std::optional<DiskContact> contact =
           w.scene.diskOverlap({pose.x, pose.y}, agent->def.robot.radius, agent->body))
     return Error{"NavWorld::teleport: the agent's disk at (" + number(pose.x) + ", " + number(pose.y) +
