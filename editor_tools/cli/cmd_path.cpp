@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "command.h"
+#include "h_time.h"
 #include "map_source.h"
 #include "point_text.h"
 #include "sgrl/nav_asset.h"
@@ -106,15 +107,8 @@ int answer(const PathOptions& options, const MapSource& source, const Grid& plan
   GridPath path;
   graph.findPath(startCell, goalCell, path);  // warm-up
   // H-time: median of repeated queries on the warm workspace (conventions 4.6: connect + search).
-  std::vector<double> times;
-  const auto budgetStart = std::chrono::steady_clock::now();
-  while (times.size() < 101 && (times.size() < 5 || millisecondsSince(budgetStart) < 200.0)) {
-    const auto t0 = std::chrono::steady_clock::now();
-    graph.findPath(startCell, goalCell, path);
-    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
-  const double hTimeUs = times[times.size() / 2];
+  const HTime hTime = measureHTime([&] { graph.findPath(startCell, goalCell, path); });
+  const double hTimeUs = hTime.medianMicroseconds;
 
   const auto describe = [&](const char* which, Cell requested) {
     return which + std::string(" ") + std::to_string(requested.x) + "," + std::to_string(requested.y);
@@ -189,7 +183,7 @@ int answer(const PathOptions& options, const MapSource& source, const Grid& plan
     std::printf("refined:    %zu cells, length %.9g cells\n", report["refined_cells"].get<std::size_t>(),
                 report["refined_length_cells"].get<double>());
   }
-  std::printf("H-time:     %.2f us (median of %zu queries)\n", hTimeUs, times.size());
+  std::printf("H-time:     %.2f us (median of %zu queries)\n", hTimeUs, hTime.queries);
   return kExitOk;
 }
 

@@ -3,7 +3,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -15,6 +14,7 @@
 
 #include "bake/sha256.h"
 #include "command.h"
+#include "h_time.h"
 #include "point_text.h"
 #include "render/atomic_file.h"
 #include "sgrl/nav_asset.h"
@@ -44,22 +44,6 @@ void appendBytes(std::string& bytes, double value) {
   char raw[sizeof value];
   std::memcpy(raw, &value, sizeof value);
   bytes.append(raw, sizeof raw);
-}
-
-/// Median wall time of the level's subgoal query between the two cells, microseconds
-/// (conventions 4.6: a warmed workspace, construction excluded).
-double medianQueryMicroseconds(const NavAsset& asset, Cell start, Cell goal, int snapRadius) {
-  NavQueryWorkspace workspace;
-  GridPath path;
-  (void)asset.findPath(start, goal, workspace, path, snapRadius);  // warm the workspace
-  std::vector<double> times;
-  for (int i = 0; i < 21; ++i) {
-    const auto begin = std::chrono::steady_clock::now();
-    (void)asset.findPath(start, goal, workspace, path, snapRadius);
-    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count());
-  }
-  std::nth_element(times.begin(), times.begin() + 10, times.end());
-  return times[10];
 }
 
 int run(const RunOptions& options) {
@@ -94,8 +78,11 @@ int run(const RunOptions& options) {
   const Cell startCell = planning.worldToCell(*from), goalCell = planning.worldToCell(*to);
   NavQueryWorkspace workspace;
   GridPath ssg;
-  (void)asset->findPath(startCell, goalCell, workspace, ssg, world.def().snapRadius);
-  const double hTimeUs = medianQueryMicroseconds(*asset, startCell, goalCell, world.def().snapRadius);
+  const int snapRadius = world.def().snapRadius;
+  (void)asset->findPath(startCell, goalCell, workspace, ssg, snapRadius);  // also warms the workspace
+  GridPath timed;
+  const HTime hTime = measureHTime([&] { (void)asset->findPath(startCell, goalCell, workspace, timed, snapRadius); });
+  const double hTimeUs = hTime.medianMicroseconds;
 
   const double limit = options.maxSeconds > 0.0 ? options.maxSeconds : defaultTimeLimit(plan->pathLength);
   std::string trajectoryBytes;
@@ -159,7 +146,7 @@ int run(const RunOptions& options) {
     std::printf("length:     trajectory %.3f, SSG path %.3f world units (ratio %.3f)\n", trajectoryLength, ssgLength,
                 report["length_ratio"].get<double>());
     std::printf("switching:  %.3f (%zu changes in %zu decisions)\n", switching, state.actionChanges, state.decisions);
-    std::printf("H-time:     %.2f us (median of 21 queries)\n", hTimeUs);
+    std::printf("H-time:     %.2f us (median of %zu queries)\n", hTimeUs, hTime.queries);
     std::printf("trajectory: sha256 %s\n", report["trajectory_sha256"].get<std::string>().c_str());
   }
   return state.status == AgentStatus::Arrived ? kExitOk : kExitFailure;

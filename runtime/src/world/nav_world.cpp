@@ -72,7 +72,6 @@ struct NavWorldState {
   std::vector<NavEvent> events;
   std::vector<NavEvent> pendingEvents;  ///< raised between steps (setGoal), sent with the next step
   std::vector<AgentId> moved;
-  std::vector<std::uint32_t> deciding;  ///< scratch: slots that decide in this fixed step
 
   NavWorldState(std::shared_ptr<const NavAsset> a, const NavWorldDef& d, RangeSensors s)
       : asset(std::move(a)), def(d), scene(asset->grid()), sensors(std::move(s)) {}
@@ -328,8 +327,10 @@ std::size_t NavWorld::agentCount() const { return state_->agentCount; }
 
 namespace {
 
-/// Plans agent from its pose to goal; fills its subgoals and status.
-GoalPlan plan(NavWorldState& w, AgentSlot& agent, AgentId id, Vec2 goal) {
+/// Plans agent from its pose to goal; fills its subgoals and status. Its events (no path,
+/// or already there) go to `events`: the queue of the next step when the host set the
+/// goal, the current step's events when the world re-planned during a step.
+GoalPlan plan(NavWorldState& w, AgentSlot& agent, AgentId id, Vec2 goal, std::vector<NavEvent>& events) {
   const Grid& planning = w.asset->planningGrid();
   GoalPlan result;
   result.pathStatus = w.asset->findPath(planning.worldToCell({agent.pose.x, agent.pose.y}), planning.worldToCell(goal),
@@ -344,7 +345,7 @@ GoalPlan plan(NavWorldState& w, AgentSlot& agent, AgentId id, Vec2 goal) {
   if (!w.path.found()) {
     agent.status = AgentStatus::Unreachable;
     result.status = AgentStatus::Unreachable;
-    w.pendingEvents.push_back(eventOf(NavEventKind::PathNotFound, agent, id));
+    events.push_back(eventOf(NavEventKind::PathNotFound, agent, id));
     return result;
   }
   result.startSnapped = w.path.startSnapped;
@@ -360,7 +361,7 @@ GoalPlan plan(NavWorldState& w, AgentSlot& agent, AgentId id, Vec2 goal) {
   result.subgoalCount = agent.subgoals.size();
   result.pathLength = remainingDistance(agent);
   agent.status = AgentStatus::Moving;
-  passReachedSubgoals(agent, id, w.pendingEvents);
+  passReachedSubgoals(agent, id, events);
   result.status = agent.status;
   return result;
 }
@@ -378,7 +379,7 @@ Result<GoalPlan> NavWorld::setGoal(AgentId id, Vec2 goal) {
   agent->requestedGoal = goal;
   agent->decisions = agent->actionChanges = agent->blockedMoves = agent->replans = 0;
   agent->replannedSinceProgress = false;
-  return plan(w, *agent, id, goal);
+  return plan(w, *agent, id, goal, w.pendingEvents);
 }
 
 Status NavWorld::clearGoal(AgentId id) {
@@ -410,7 +411,7 @@ Result<AgentStatus> NavWorld::teleport(AgentId id, RobotPose pose) {
     return Error{"NavWorld::teleport: " + s.message(), ErrorCode::Internal};
   agent->pose = pose;
   agent->previousPose = pose;
-  if (agent->hasGoal) return plan(w, *agent, id, agent->requestedGoal).status;
+  if (agent->hasGoal) return plan(w, *agent, id, agent->requestedGoal, w.pendingEvents).status;
   return agent->status;
 }
 
@@ -528,12 +529,7 @@ void checkProgress(NavWorldState& w, AgentSlot& agent, AgentId id) {
     agent.replannedSinceProgress = true;
     ++agent.replans;
     w.events.push_back(eventOf(NavEventKind::Replanned, agent, id));
-    const std::size_t pending = w.pendingEvents.size();
-    plan(w, agent, id, agent.requestedGoal);
-    // Events of the new plan (no path, or already there) belong to this step.
-    w.events.insert(w.events.end(), w.pendingEvents.begin() + static_cast<std::ptrdiff_t>(pending),
-                    w.pendingEvents.end());
-    w.pendingEvents.resize(pending);
+    plan(w, agent, id, agent.requestedGoal, w.events);
     return;
   }
   agent.status = AgentStatus::Stuck;
@@ -544,13 +540,9 @@ void checkProgress(NavWorldState& w, AgentSlot& agent, AgentId id) {
 /// One fixed step: decisions first (on a scene nothing writes), then every moving agent
 /// in slot order holds its action for one step, unless that would overlap something.
 void runFixedStep(NavWorldState& w) {
-  w.deciding.clear();
-  for (std::uint32_t i = 0; i < w.agents.size(); ++i) {
-    const AgentSlot& agent = w.agents[i];
-    if (agent.alive && agent.status == AgentStatus::Moving && agent.stepsUntilDecision == 0) w.deciding.push_back(i);
-  }
-  for (std::uint32_t i : w.deciding) {
-    AgentSlot& agent = w.agents[i];
+  // Deciding reads the scene and writes only the agent's own decision state.
+  for (AgentSlot& agent : w.agents) {
+    if (!agent.alive || agent.status != AgentStatus::Moving || agent.stepsUntilDecision != 0) continue;
     const Vec2* subgoal = &agent.subgoals[agent.subgoalIndex];
     const LocalDecision d =
         detail::decide(w.scene, agent.parts, agent.pose, subgoal, agent.subgoalIndex, agent.action, agent.body);
