@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <utility>
@@ -91,10 +92,10 @@ std::uint16_t nextWorldTag() {
   return static_cast<std::uint16_t>(counter.fetch_add(1, std::memory_order_relaxed) % 65535u + 1u);
 }
 
+/// A number for messages: 12 significant digits, so a value reads back as the host gave it.
 std::string number(double value) {
-  std::string text = std::to_string(value);
-  while (text.size() > 1 && text.back() == '0') text.pop_back();
-  if (!text.empty() && text.back() == '.') text.pop_back();
+  char text[32];
+  std::snprintf(text, sizeof text, "%.12g", value);
   return text;
 }
 
