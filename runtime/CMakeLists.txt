@@ -45,7 +45,7 @@ sgrl_runtime_module(physics DEPS grid LIBS box2d::box2d)
 sgrl_runtime_module(robot DEPS grid physics)
 sgrl_runtime_module(policy DEPS robot)
 sgrl_runtime_module(asset DEPS grid distance subgoal policy LIBS ZLIB::ZLIB)
-sgrl_runtime_module(world DEPS asset policy robot physics)
+sgrl_runtime_module(world DEPS distance subgoal asset policy robot physics)
 
 add_library(sgrl_runtime INTERFACE)
 add_library(sgrl::runtime ALIAS sgrl_runtime)

@@ -189,6 +189,20 @@ enum class NavEventKind : std::uint8_t {
   Stuck,           ///< the agent was stuck (again) and stopped: status Stuck
 };
 
+/// How a run-time obstacle enters planning.
+enum class ObstaclePlanning : std::uint8_t {
+  /// The sensors see it; plans do not know it. Agents avoid it with the OA policy, as in
+  /// the paper's Figure 7 (which never re-plans). The default.
+  SensedOnly,
+  /// Also written into the world's distance map, alert areas, planning grid and subgoal
+  /// graph by local repair, so that plans made afterwards (setGoal, teleport, the re-plan
+  /// of a stuck agent) go around it. Plans already made are kept. Moving it moves its
+  /// cells; removing it restores planning exactly. Cells count as covered when the shape
+  /// overlaps them with positive area. The first such obstacle costs one build of a
+  /// repairable subgoal graph (about a graph bake); later ones a local repair each.
+  Repair,
+};
+
 /// "subgoal reached", "goal reached", "path not found", "blocked move", "replanned", "stuck".
 const char* navEventKindName(NavEventKind kind);
 
@@ -254,15 +268,20 @@ class NavWorld {
 
   // --- obstacles ---------------------------------------------------------------------
   /// A run-time obstacle that every agent's sensors see from its next decision on.
-  /// Agents keep their plans (paper Figure 7). Errors: bad shape or placement, or an
-  /// obstacle that would overlap an agent (nothing is added then).
-  Result<ObstacleId> addObstacle(const ObstacleShape& shape, Placement placement);
+  /// Agents keep their plans (paper Figure 7); with ObstaclePlanning::Repair later plans
+  /// go around it. Errors: bad shape or placement, or an obstacle that would overlap an
+  /// agent (nothing is added then).
+  Result<ObstacleId> addObstacle(const ObstacleShape& shape, Placement placement,
+                                 ObstaclePlanning planning = ObstaclePlanning::SensedOnly);
   /// Teleports the obstacle. Errors: stale handle, bad placement, or a place where it
   /// would overlap an agent (it stays where it was then).
   Status moveObstacle(ObstacleId obstacle, Placement placement);
   Status removeObstacle(ObstacleId obstacle);
   bool isValid(ObstacleId obstacle) const;
   std::size_t obstacleCount() const;
+  /// The grid plans are made on now: the asset's planning grid, with the cells of
+  /// ObstaclePlanning::Repair obstacles and their alert areas blocked.
+  const Grid& planningGrid() const;
 
   // --- stepping ------------------------------------------------------------------------
   /// Advances the world by frameSeconds (finite, >= 0). BadArgument otherwise.

@@ -11,6 +11,8 @@
 
 #include "policy/local_decision.h"
 #include "sgrl/sensors.h"
+#include "world/planning_overlay.h"
+#include "world/shape_cells.h"
 
 namespace sgrl {
 
@@ -50,6 +52,9 @@ struct ObstacleSlot {
   std::uint16_t generation = 0;
   bool alive = false;
   BodyId body;
+  ObstaclePlanning planning = ObstaclePlanning::SensedOnly;
+  ObstacleShape shape;         ///< kept for Repair: its cells follow a move
+  std::vector<CellRun> cells;  ///< Repair: the cells it covers now
 };
 
 struct NavWorldState {
@@ -66,6 +71,7 @@ struct NavWorldState {
   std::vector<ObstacleSlot> obstacles;
   std::vector<std::uint32_t> freeObstacles;
   std::size_t obstacleCount = 0;
+  PlanningOverlay planning;  ///< Repair obstacles in the distance map and graph
   std::int64_t fixedStepNanoseconds = 0;
   std::int64_t accumulatedNanoseconds = 0;
   std::int64_t fixedStepsRun = 0;
@@ -83,6 +89,8 @@ struct NavWorldState {
 namespace {
 
 using detail::AgentSlot;
+using detail::CellRun;
+using detail::coveredCells;
 using detail::NavWorldState;
 using detail::ObstacleSlot;
 
@@ -334,8 +342,8 @@ namespace {
 GoalPlan plan(NavWorldState& w, AgentSlot& agent, AgentId id, Vec2 goal, std::vector<NavEvent>& events) {
   const Grid& planning = w.asset->planningGrid();
   GoalPlan result;
-  result.pathStatus = w.asset->findPath(planning.worldToCell({agent.pose.x, agent.pose.y}), planning.worldToCell(goal),
-                                        w.query, w.path, w.def.snapRadius);
+  result.pathStatus = w.planning.findPath(*w.asset, planning.worldToCell({agent.pose.x, agent.pose.y}),
+                                          planning.worldToCell(goal), w.query, w.path, w.def.snapRadius);
   agent.subgoals.clear();
   agent.subgoalIndex = 0;
   agent.action.reset();
@@ -458,18 +466,31 @@ Error obstacleOnAgent(const char* call, const AgentSlot& agent) {
 
 }  // namespace
 
-Result<ObstacleId> NavWorld::addObstacle(const ObstacleShape& shape, Placement placement) {
+Result<ObstacleId> NavWorld::addObstacle(const ObstacleShape& shape, Placement placement, ObstaclePlanning planning) {
   NavWorldState& w = *state_;
+  if (planning != ObstaclePlanning::SensedOnly && planning != ObstaclePlanning::Repair)
+    return Error{"NavWorld::addObstacle: planning is not an ObstaclePlanning value; use SensedOnly or Repair"};
   Result<BodyId> body = w.scene.addObstacle(shape, placement);
   if (!body) return Error{"NavWorld::addObstacle: " + body.message()};
   if (const AgentSlot* agent = agentNowOverlapping(w)) {
     (void)w.scene.remove(*body);
     return obstacleOnAgent("addObstacle", *agent);
   }
+  std::vector<CellRun> cells;
+  if (planning == ObstaclePlanning::Repair) {
+    cells = coveredCells(w.asset->grid(), shape, placement);
+    if (Status covered = w.planning.cover(*w.asset, cells); !covered) {
+      (void)w.scene.remove(*body);
+      return Error{"NavWorld::addObstacle: " + covered.message()};
+    }
+  }
   const std::uint32_t index = takeSlot(w.obstacles, w.freeObstacles);
   ObstacleSlot& obstacle = w.obstacles[index];
   obstacle.alive = true;
   obstacle.body = *body;
+  obstacle.planning = planning;
+  if (planning == ObstaclePlanning::Repair) obstacle.shape = shape;
+  obstacle.cells = std::move(cells);
   ++w.obstacleCount;
   return ObstacleId{index + 1, obstacle.generation, w.tag};
 }
@@ -484,6 +505,13 @@ Status NavWorld::moveObstacle(ObstacleId id, Placement placement) {
     (void)w.scene.move(obstacle->body, before);  // back where it was: nothing changed
     return obstacleOnAgent("moveObstacle", *agent);
   }
+  if (obstacle->planning == ObstaclePlanning::Repair) {
+    // Cover the new cells before uncovering the old: cells in both never flip.
+    std::vector<CellRun> cells = coveredCells(w.asset->grid(), obstacle->shape, placement);
+    (void)w.planning.cover(*w.asset, cells);  // made when the obstacle was added: cannot fail
+    w.planning.uncover(*w.asset, obstacle->cells);
+    obstacle->cells = std::move(cells);
+  }
   return {};
 }
 
@@ -492,9 +520,10 @@ Status NavWorld::removeObstacle(ObstacleId id) {
   ObstacleSlot* obstacle = liveSlot(w.obstacles, w.tag, id);
   if (!obstacle) return staleObstacle("removeObstacle");
   (void)w.scene.remove(obstacle->body);
-  obstacle->alive = false;
-  obstacle->body = {};
-  obstacle->generation = static_cast<std::uint16_t>(obstacle->generation + 1);
+  if (obstacle->planning == ObstaclePlanning::Repair) w.planning.uncover(*w.asset, obstacle->cells);
+  const std::uint16_t generation = obstacle->generation;
+  *obstacle = ObstacleSlot{};
+  obstacle->generation = static_cast<std::uint16_t>(generation + 1);
   w.freeObstacles.push_back(id.index1 - 1);
   --w.obstacleCount;
   return {};
@@ -502,6 +531,10 @@ Status NavWorld::removeObstacle(ObstacleId id) {
 
 bool NavWorld::isValid(ObstacleId id) const { return liveSlot(state_->obstacles, state_->tag, id) != nullptr; }
 std::size_t NavWorld::obstacleCount() const { return state_->obstacleCount; }
+const Grid& NavWorld::planningGrid() const {
+  const Grid* repaired = state_->planning.planningGrid();
+  return repaired ? *repaired : state_->asset->planningGrid();
+}
 
 // --- stepping --------------------------------------------------------------------------
 
