@@ -30,6 +30,7 @@ function(sgrl_test_folder folder)
     PROPERTIES TIMEOUT 600)
 endfunction()
 
+sgrl_test_folder(math LIBS sgrl::runtime)
 sgrl_test_folder(grid LIBS sgrl::runtime)
 sgrl_test_folder(distance LIBS sgrl::runtime)
 sgrl_test_folder(search LIBS sgrl::runtime sgrl_tools_import)

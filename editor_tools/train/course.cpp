@@ -5,6 +5,7 @@
 
 #include "sgrl/distance_map.h"
 #include "sgrl/mdp.h"
+#include "sgrl/portable_math.h"
 #include "sgrl/subgoal_graph.h"
 
 namespace sgrl::tools {
@@ -29,7 +30,7 @@ std::vector<Vec2> boxCentres(const std::vector<Vec2>& waypoints, double minSegme
   std::vector<Vec2> centres;
   for (std::size_t i = 1; i < waypoints.size(); ++i) {
     const Vec2 a = waypoints[i - 1], b = waypoints[i];
-    if (std::hypot(b.x - a.x, b.y - a.y) >= minSegment) centres.push_back({(a.x + b.x) / 2.0, (a.y + b.y) / 2.0});
+    if (portableHypot(b.x - a.x, b.y - a.y) >= minSegment) centres.push_back({(a.x + b.x) / 2.0, (a.y + b.y) / 2.0});
   }
   return centres;
 }
@@ -73,7 +74,7 @@ Result<Course> Course::build(const Grid& office, const CourseSettings& settings)
 
   const Vec2 first = course.waypoints_.size() > 1 ? course.waypoints_[1] : course.waypoints_[0];
   const Vec2 origin = course.waypoints_[0];
-  course.start_ = {origin.x, origin.y, std::atan2(first.y - origin.y, first.x - origin.x)};
+  course.start_ = {origin.x, origin.y, portableAtan2(first.y - origin.y, first.x - origin.x)};
   const double forwardSpeed = twist(wheelSpeeds(Action::Forward), settings.robot).linear;
   course.timeLimit_ = settings.timeFactor * course.plan_.length * office.cellSize() / forwardSpeed;
   return course;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sgrl/physics_scene.h"
+#include "sgrl/portable_math.h"
 #include "sgrl/robot_motion.h"
 
 namespace sgrl::tools {
@@ -45,7 +46,7 @@ class EpisodeDraws {
     for (int attempt = 0; attempt < kMaxSubgoalAttempts; ++attempt) {
       const double d = distance(rng_);
       const double a = direction(rng_);
-      const Vec2 p{pose.x + d * std::cos(a), pose.y + d * std::sin(a)};
+      const Vec2 p{pose.x + d * portableCos(a), pose.y + d * portableSin(a)};
       if (!scene.insideMap(p)) continue;
       const Cell c = map.worldToCell(p);
       if (map.free(c.x, c.y)) return p;
@@ -185,7 +186,7 @@ Result<SaSamples> sampleSa(std::span<const Grid> maps, const SamplingSettings& s
   Vec2 goal;
   Action action = Action::Forward;
   int holdLeft = 0, decisions = 0;
-  const auto distanceTo = [&](const RobotPose& p) { return std::hypot(goal.x - p.x, goal.y - p.y); };
+  const auto distanceTo = [&](const RobotPose& p) { return portableHypot(goal.x - p.x, goal.y - p.y); };
   const auto angleTo = [&](const RobotPose& p) { return signedAngleTo(p.theta, goal.x - p.x, goal.y - p.y); };
   while (out.transitions.size() < settings.sampleCount) {
     if (!inEpisode) {

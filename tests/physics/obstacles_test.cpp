@@ -97,6 +97,27 @@ TEST(Obstacles, RaysSeeAddedMovedAndRemovedObstaclesAtExactDistances) {
   EXPECT_DOUBLE_EQ(scene.rayDistance(from2, east, 10.0), 10.0);
 }
 
+TEST(Obstacles, ATurnByMoveEqualsAddingAtThatAngleBitForBit) {
+  // Rotations are applied to the fixture's vertices (Box2D bodies stay at angle 0, so its
+  // CPU-dependent sinf/cosf never run); a turn rebuilds them.
+  const PolygonShape triangle{{{-1.0, -0.5}, {1.2, -0.4}, {0.1, 1.3}}};
+  for (const ObstacleShape& shape : {ObstacleShape{BoxShape{1.5, 0.4}}, ObstacleShape{triangle}}) {
+    PhysicsScene turned = openScene(), placed = openScene();
+    const BodyId a = *turned.addObstacle(shape, {{20.0, 20.0}, 0.0});
+    ASSERT_TRUE(turned.move(a, {{20.0, 20.0}, 0.7}).ok());
+    (void)*placed.addObstacle(shape, {{20.0, 20.0}, 0.7});
+    EXPECT_EQ(turned.placementOf(a)->angle, 0.7);
+    for (int i = 0; i < 64; ++i) {
+      const double heading = 2.0 * kPi * i / 64.0;
+      const Vec2 from{20.0 + 6.0 * std::cos(heading), 20.0 + 6.0 * std::sin(heading)};
+      const Vec2 towards{-std::cos(heading + 0.05), -std::sin(heading + 0.05)};
+      const double t = turned.rayDistance(from, towards, 12.0), p = placed.rayDistance(from, towards, 12.0);
+      EXPECT_EQ(t, p) << "ray " << i;
+      EXPECT_LT(t, 12.0) << "ray " << i << " misses the obstacle";
+    }
+  }
+}
+
 TEST(Obstacles, ManyTeleportsKeepQueriesRight) {
   PhysicsScene scene = openScene();
   const BodyId id = *scene.addObstacle(CircleShape{0.5}, {{5.0, 5.0}, 0.0});

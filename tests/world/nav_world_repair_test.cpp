@@ -118,7 +118,8 @@ RepairObstacle randomObstacle(std::mt19937_64& rng, const Grid& grid) {
       const int sides = 3 + static_cast<int>(rng() % 5);
       const double radius = 0.4 + 1.6 * unit(rng);
       for (int i = 0; i < sides; ++i)
-        polygon.vertices.push_back({radius * std::cos(2.0 * kPi * i / sides), 0.6 * radius * std::sin(2.0 * kPi * i / sides)});
+        polygon.vertices.push_back(
+            {radius * std::cos(2.0 * kPi * i / sides), 0.6 * radius * std::sin(2.0 * kPi * i / sides)});
       return {polygon, placement};
     }
   }
@@ -264,7 +265,8 @@ TEST(NavWorldRepair, ACorridorClosedByARepairObstacleIsUnreachableUntilItIsRemov
       "@.........@@@.........@",  //
       "@@@@@@@@@@@@@@@@@@@@@@@",  //
   };
-  Result<NavAsset> built = NavAsset::build(makeInput(gridFromRows(rows), NavGraphKind::Simple, AlertSettings{0.3, 0.0}));
+  Result<NavAsset> built =
+      NavAsset::build(makeInput(gridFromRows(rows), NavGraphKind::Simple, AlertSettings{0.3, 0.0}));
   ASSERT_TRUE(built.ok()) << built.message();
   const auto asset = std::make_shared<const NavAsset>(std::move(*built));
   SGRL_MAKE_WORLD(world, asset);

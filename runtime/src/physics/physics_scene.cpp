@@ -11,6 +11,7 @@
 
 #include "physics/shape_validation.h"
 #include "sgrl/detail/assert.h"
+#include "sgrl/portable_math.h"
 
 namespace sgrl {
 
@@ -36,6 +37,10 @@ struct PhysicsScene::Slot {
   b2Body* body = nullptr;  // null while the slot is free
   std::uint32_t generation = 1;
   BodyKind kind = BodyKind::Obstacle;
+  // Bodies stay at Box2D angle 0 (whose sinf/cosf are exact); a rotation lives in the
+  // fixture's vertices (attachShape), so the shape is kept to rebuild them on a turn.
+  ObstacleShape shape;
+  double angle = 0.0;
 };
 
 struct PhysicsScene::Impl {
@@ -279,7 +284,7 @@ std::optional<BodyKind> PhysicsScene::kindOf(BodyId body) const {
 std::optional<Placement> PhysicsScene::placementOf(BodyId body) const {
   const Slot* slot = liveSlot(body);
   if (!slot) return std::nullopt;
-  return Placement{fromB2(slot->body->GetPosition()), slot->body->GetAngle()};
+  return Placement{fromB2(slot->body->GetPosition()), slot->angle};
 }
 
 Result<BodyId> PhysicsScene::addObstacle(const ObstacleShape& shape, Placement placement) {
@@ -307,11 +312,12 @@ Result<BodyId> PhysicsScene::insertBody(BodyKind kind, const ObstacleShape& shap
   b2BodyDef def;
   def.type = b2_staticBody;
   def.position = toB2(placement.position);
-  def.angle = static_cast<float>(placement.angle);
   def.userData.pointer = index + 1;
   slot.body = impl_->world->CreateBody(&def);
   slot.kind = kind;
-  physics::attachShape(slot.body, shape);
+  slot.shape = shape;
+  slot.angle = placement.angle;
+  physics::attachShape(slot.body, shape, placement.angle);
   ++liveBodies_;
   impl_->noteMove();
   return BodyId{index + 1, slot.generation};
@@ -321,7 +327,12 @@ Status PhysicsScene::move(BodyId body, Placement placement) {
   Slot* slot = liveSlot(body);
   if (!slot) return staleHandle("move", body);
   if (Status s = checkPlacement(placement); !s) return s;
-  slot->body->SetTransform(toB2(placement.position), static_cast<float>(placement.angle));
+  if (placement.angle != slot->angle) {
+    slot->body->DestroyFixture(slot->body->GetFixtureList());
+    physics::attachShape(slot->body, slot->shape, placement.angle);
+    slot->angle = placement.angle;
+  }
+  slot->body->SetTransform(toB2(placement.position), 0.0f);
   impl_->noteMove();
   return {};
 }
@@ -344,7 +355,7 @@ std::optional<RayHit> PhysicsScene::rayCast(Vec2 from, Vec2 to, BodyId ignore) c
   impl_->world->RayCast(&callback, p1, p2);
   if (!callback.fixture()) return std::nullopt;
   RayHit hit;
-  const double length = std::hypot(to.x - from.x, to.y - from.y);
+  const double length = portableHypot(to.x - from.x, to.y - from.y);
   hit.distance = static_cast<double>(callback.fraction()) * length;
   hit.point = fromB2(callback.point());
   hit.normal = fromB2(callback.normal());

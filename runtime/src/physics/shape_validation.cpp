@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "sgrl/portable_math.h"
+
 namespace sgrl::physics {
 
 namespace {
@@ -62,23 +64,33 @@ Status validateShape(const ObstacleShape& shape) {
   return validatePolygon(std::get<PolygonShape>(shape));
 }
 
-void attachShape(b2Body* body, const ObstacleShape& shape) {
+void attachShape(b2Body* body, const ObstacleShape& shape, double angle) {
   b2FixtureDef def;
   def.density = 0.0f;
   b2PolygonShape polygon;
   b2CircleShape circle;
+  const auto setPolygon = [&](const std::vector<Vec2>& vertices) {
+    const double c = portableCos(angle), s = portableSin(angle);
+    b2Vec2 points[b2_maxPolygonVertices];
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      points[i].Set(static_cast<float>(c * vertices[i].x - s * vertices[i].y),
+                    static_cast<float>(s * vertices[i].x + c * vertices[i].y));
+    polygon.Set(points, static_cast<int32>(vertices.size()));  // Box2D orders the hull CCW
+  };
   if (const auto* box = std::get_if<BoxShape>(&shape)) {
-    polygon.SetAsBox(static_cast<float>(box->halfWidth), static_cast<float>(box->halfHeight));
+    if (angle == 0.0)
+      polygon.SetAsBox(static_cast<float>(box->halfWidth), static_cast<float>(box->halfHeight));
+    else
+      setPolygon({{-box->halfWidth, -box->halfHeight},
+                  {box->halfWidth, -box->halfHeight},
+                  {box->halfWidth, box->halfHeight},
+                  {-box->halfWidth, box->halfHeight}});
     def.shape = &polygon;
   } else if (const auto* disk = std::get_if<CircleShape>(&shape)) {
     circle.m_radius = static_cast<float>(disk->radius);
     def.shape = &circle;
   } else {
-    const auto& vertices = std::get<PolygonShape>(shape).vertices;
-    b2Vec2 points[b2_maxPolygonVertices];
-    for (std::size_t i = 0; i < vertices.size(); ++i)
-      points[i].Set(static_cast<float>(vertices[i].x), static_cast<float>(vertices[i].y));
-    polygon.Set(points, static_cast<int32>(vertices.size()));  // Box2D orders the hull CCW
+    setPolygon(std::get<PolygonShape>(shape).vertices);
     def.shape = &polygon;
   }
   body->CreateFixture(&def);

@@ -11,7 +11,10 @@ namespace sgrl::physics {
 /// Ok, or an error saying which dimension or vertex is wrong and what is allowed.
 Status validateShape(const ObstacleShape& shape);
 
-/// Adds shape (already validated) to body as one fixture.
-void attachShape(b2Body* body, const ObstacleShape& shape);
+/// Adds shape (already validated), turned by angle radians CCW about the body's origin,
+/// to body as one fixture. The turn is applied to the vertices with portableSin/Cos, not
+/// by Box2D (whose sinf/cosf differ between CPUs: docs/determinism.md), so bodies stay at
+/// angle 0.
+void attachShape(b2Body* body, const ObstacleShape& shape, double angle);
 
 }  // namespace sgrl::physics

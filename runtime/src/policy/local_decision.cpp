@@ -1,4 +1,5 @@
 #include "policy/local_decision.h"
+#include "sgrl/portable_math.h"
 
 #include <cmath>
 #include <string>
@@ -35,7 +36,7 @@ LocalDecision decide(const PhysicsScene& scene, const DecisionParts& parts, cons
   d.subgoalIndex = subgoalIndex;
   d.readings = parts.sensors->read(scene, pose, self);
   if (subgoal != nullptr) {
-    d.subgoalDistance = std::hypot(subgoal->x - pose.x, subgoal->y - pose.y);
+    d.subgoalDistance = portableHypot(subgoal->x - pose.x, subgoal->y - pose.y);
     d.subgoalAngle = signedAngleTo(pose.theta, subgoal->x - pose.x, subgoal->y - pose.y);
   }
   d.mdp = parts.oa != nullptr ? chooseMdp(d.readings, parts.arbitration) : MdpKind::SubgoalApproaching;

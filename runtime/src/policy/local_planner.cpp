@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "policy/local_decision.h"
+#include "sgrl/portable_math.h"
 
 namespace sgrl {
 
@@ -38,7 +39,7 @@ void LocalPlanner::passReachedSubgoals() {
   while (subgoal_ < subgoals_.size()) {
     const Vec2 g = subgoals_[subgoal_];
     const bool isFinal = subgoal_ + 1 == subgoals_.size();
-    if (!subgoalReached(std::hypot(g.x - pose_.x, g.y - pose_.y), isFinal, arbitration_)) return;
+    if (!subgoalReached(portableHypot(g.x - pose_.x, g.y - pose_.y), isFinal, arbitration_)) return;
     ++subgoal_;
   }
   arrived_ = true;

@@ -8,6 +8,7 @@
 #include "sgrl/sensors.h"
 
 #include "sgrl/detail/assert.h"
+#include "sgrl/portable_math.h"
 
 namespace sgrl {
 namespace {
@@ -49,10 +50,10 @@ Result<MdpKind> parseMdpKind(const std::string& name) {
 
 double signedAngleTo(double heading, double dx, double dy) {
   if (dx == 0.0 && dy == 0.0) return 0.0;
-  const double hx = std::cos(heading);
-  const double hy = std::sin(heading);
+  const double hx = portableCos(heading);
+  const double hy = portableSin(heading);
   // atan2(cross, dot) is in [-pi, pi] and positive for a target on the left.
-  return std::atan2(hx * dy - hy * dx, hx * dx + hy * dy);
+  return portableAtan2(hx * dy - hy * dx, hx * dx + hy * dy);
 }
 
 std::array<double, kSaInputCount> saBasisInputs(double distance, double angle, const SaSettings& settings) {

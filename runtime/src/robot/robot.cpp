@@ -5,6 +5,8 @@
 #include <numbers>
 #include <string>
 
+#include "sgrl/portable_math.h"
+
 namespace sgrl {
 
 namespace {
@@ -12,7 +14,7 @@ namespace {
 // sin(x) / x, accurate near 0 where the quotient would lose digits.
 double sinc(double x) {
   if (std::abs(x) < 1e-4) return 1.0 - x * x / 6.0;
-  return std::sin(x) / x;
+  return portableSin(x) / x;
 }
 
 Status checkPositive(const char* field, double value, const char* unit) {
@@ -60,7 +62,7 @@ RobotPose stepPose(const RobotPose& pose, WheelSpeeds wheels, double dt, const R
   const double half = t.angular * dt / 2.0;
   const double chord = t.linear * dt * sinc(half);
   const double chordHeading = pose.theta + half;
-  return {pose.x + chord * std::cos(chordHeading), pose.y + chord * std::sin(chordHeading),
+  return {pose.x + chord * portableCos(chordHeading), pose.y + chord * portableSin(chordHeading),
           wrapAngle(pose.theta + t.angular * dt)};
 }
 

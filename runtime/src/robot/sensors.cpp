@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sgrl/detail/assert.h"
+#include "sgrl/portable_math.h"
 
 namespace sgrl {
 
@@ -57,13 +58,13 @@ RangeSensors::RangeSensors(const SensorSettings& settings) : settings_(settings)
     const double spacing = kConeWidth / raysStride_;
     for (int k = 0; k < count; ++k) rayAngles_.push_back(std::numbers::pi / 2.0 - spacing * k);
   }
-  for (double a : rayAngles_) rayDirections_.push_back({std::cos(a), std::sin(a)});
+  for (double a : rayAngles_) rayDirections_.push_back({portableCos(a), portableSin(a)});
 }
 
 void RangeSensors::readRays(const PhysicsScene& scene, const RobotPose& pose, BodyId self, Span<double> rayDistances,
                             FanCastMethod method) const {
   SGRL_ASSERT(rayDistances.size() == rayDirections_.size());
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double c = portableCos(pose.theta), s = portableSin(pose.theta);
   std::array<Vec2, kMaxRays> world;
   for (std::size_t k = 0; k < rayDirections_.size(); ++k) {
     const Vec2 d = rayDirections_[k];

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "policy/local_decision.h"
+#include "sgrl/portable_math.h"
 #include "sgrl/sensors.h"
 #include "world/planning_overlay.h"
 #include "world/shape_cells.h"
@@ -161,7 +162,7 @@ NavEvent eventOf(NavEventKind kind, const AgentSlot& agent, AgentId id) {
   return event;
 }
 
-double distanceBetween(const RobotPose& pose, Vec2 p) { return std::hypot(p.x - pose.x, p.y - pose.y); }
+double distanceBetween(const RobotPose& pose, Vec2 p) { return portableHypot(p.x - pose.x, p.y - pose.y); }
 
 /// Passes every subgoal the agent is within tolerance of (several at once if so),
 /// recording SubgoalReached / GoalReached events.
@@ -182,7 +183,8 @@ double remainingDistance(const AgentSlot& agent) {
   if (agent.subgoalIndex >= agent.subgoals.size()) return 0.0;
   double total = distanceBetween(agent.pose, agent.subgoals[agent.subgoalIndex]);
   for (std::size_t i = agent.subgoalIndex + 1; i < agent.subgoals.size(); ++i)
-    total += std::hypot(agent.subgoals[i].x - agent.subgoals[i - 1].x, agent.subgoals[i].y - agent.subgoals[i - 1].y);
+    total +=
+        portableHypot(agent.subgoals[i].x - agent.subgoals[i - 1].x, agent.subgoals[i].y - agent.subgoals[i - 1].y);
   return total;
 }
 

@@ -57,7 +57,8 @@ void PlanningOverlay::repairPlanning(const NavAsset& asset, CellRect changed) {
   // An alert state flips only within the threshold of a cell that flipped.
   const int reach = static_cast<int>(std::ceil(asset.alert().threshold() / planning.cellSize())) + 1;
   const CellRect region{std::max(0, changed.x0 - reach), std::max(0, changed.y0 - reach),
-                        std::min(planning.width(), changed.x1 + reach), std::min(planning.height(), changed.y1 + reach)};
+                        std::min(planning.width(), changed.x1 + reach),
+                        std::min(planning.height(), changed.y1 + reach)};
   for (int y = region.y0; y < region.y1; ++y) {
     int runStart = -1;
     bool runBlocked = false;

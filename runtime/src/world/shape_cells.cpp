@@ -6,6 +6,8 @@
 #include <limits>
 #include <type_traits>
 
+#include "sgrl/portable_math.h"
+
 namespace sgrl::detail {
 namespace {
 
@@ -15,7 +17,7 @@ struct Box {
 
 /// The shape's vertices in world coordinates (box and polygon), counter-clockwise or not.
 std::vector<Vec2> worldVertices(const std::vector<Vec2>& local, Placement placement) {
-  const double c = std::cos(placement.angle), s = std::sin(placement.angle);
+  const double c = portableCos(placement.angle), s = portableSin(placement.angle);
   std::vector<Vec2> out;
   out.reserve(local.size());
   for (const Vec2& v : local)
@@ -33,7 +35,8 @@ bool polygonOverlapsSquare(const std::vector<Vec2>& polygon, const Box& square) 
     minY = std::min(minY, v.y), maxY = std::max(maxY, v.y);
   }
   if (maxX <= square.x0 || minX >= square.x1 || maxY <= square.y0 || minY >= square.y1) return false;
-  const Vec2 corners[4] = {{square.x0, square.y0}, {square.x1, square.y0}, {square.x1, square.y1}, {square.x0, square.y1}};
+  const Vec2 corners[4] = {
+      {square.x0, square.y0}, {square.x1, square.y0}, {square.x1, square.y1}, {square.x0, square.y1}};
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     const Vec2 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
     const Vec2 normal{b.y - a.y, a.x - b.x};
