@@ -163,6 +163,22 @@ TEST(Arbitration, OaActsBelowTheSafeDistance) {
   EXPECT_EQ(chooseMdp(clear, wide), MdpKind::ObstacleAvoiding);
 }
 
+TEST(Arbitration, OaThatActsKeepsActingWithinTheReleaseMargin) {
+  ArbitrationSettings settings;
+  settings.safeDistance = 1.5;
+  settings.releaseMargin = 0.5;
+  const double inBand[] = {5.0, 1.8, 5.0, 5.0, 5.0, 5.0};  // D_sa <= S_min < D_sa + margin
+  const double beyond[] = {5.0, 2.0, 5.0, 5.0, 5.0, 5.0};  // S_min = D_sa + margin: released
+  EXPECT_EQ(chooseMdp(inBand, settings, MdpKind::SubgoalApproaching), MdpKind::SubgoalApproaching);
+  EXPECT_EQ(chooseMdp(inBand, settings, MdpKind::ObstacleAvoiding), MdpKind::ObstacleAvoiding);
+  EXPECT_EQ(chooseMdp(beyond, settings, MdpKind::ObstacleAvoiding), MdpKind::SubgoalApproaching);
+  settings.releaseMargin = 0.0;  // the paper's rule
+  EXPECT_EQ(chooseMdp(inBand, settings, MdpKind::ObstacleAvoiding), MdpKind::SubgoalApproaching);
+  settings.releaseMargin = -0.1;
+  EXPECT_FALSE(settings.validate().ok());
+  EXPECT_NE(settings.validate().message().find("releaseMargin"), std::string::npos);
+}
+
 TEST(Arbitration, Tolerances) {
   EXPECT_EQ(subgoalToleranceFor(false), 1.5);
   EXPECT_EQ(subgoalToleranceFor(true), 0.5);

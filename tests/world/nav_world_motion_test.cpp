@@ -86,7 +86,11 @@ Predicted predictDecision(const NavWorld& world, const AgentState& s, bool useOb
   // sensors from seeing it; no body handle is needed.
   const RangeSensors sensors;
   const SensorReadings readings = sensors.read(world.scene(), s.pose);
-  p.mdp = useObstacleAvoidance ? chooseMdp(readings, arbitration) : MdpKind::SubgoalApproaching;
+  // Figure 5 with the release margin: OA that acted keeps acting up to D_sa + margin.
+  const double sMin = *std::min_element(readings.begin(), readings.end());
+  const bool oaActed = s.action.has_value() && s.mdp == MdpKind::ObstacleAvoiding;
+  const double threshold = arbitration.safeDistance + (oaActed ? arbitration.releaseMargin : 0.0);
+  p.mdp = useObstacleAvoidance && sMin < threshold ? MdpKind::ObstacleAvoiding : MdpKind::SubgoalApproaching;
   if (p.mdp == MdpKind::ObstacleAvoiding) {
     p.action = world.asset().oaPolicy().policy.greedyAction(readings, s.action).value();
   } else {

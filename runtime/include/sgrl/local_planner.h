@@ -114,6 +114,7 @@ class LocalPlanner {
   RobotPose pose_;
   std::size_t subgoal_ = 0;
   std::optional<Action> previousAction_;
+  MdpKind previousMdp_ = MdpKind::SubgoalApproaching;
   std::size_t decisions_ = 0;
   std::size_t actionChanges_ = 0;
   std::size_t oaDecisions_ = 0;

@@ -61,8 +61,15 @@ double signedAngleTo(double heading, double dx, double dy);
 
 /// Paper Fig. 5. Also the home of D_sa for the OA comparative reward (Table 2).
 struct ArbitrationSettings {
-  /// D_sa: OA acts when S_min < this; world units, finite, >= 0.
+  /// D_sa: OA takes over when S_min < this; world units, finite, >= 0.
   double safeDistance = 1.5;
+  /// Once OA acts, it keeps acting until S_min >= safeDistance + releaseMargin; world
+  /// units, finite, >= 0. 0 is the paper's rule (OA exactly while S_min < D_sa). The
+  /// default 0.5 is a departure (conventions 7.7): with the paper's rule a robot skirting
+  /// an obstacle near D_sa hands over between the policies every decision or two, and each
+  /// hand-over tends to reverse the turn; on the building routes of docs/nav-world-results.md
+  /// the margin cuts the action-switching frequency from 0.093 to 0.076 at the same arrivals.
+  double releaseMargin = 0.5;
   /// Move on from an intermediate subgoal within this distance; world units, finite, >= 0.
   double subgoalTolerance = 1.5;
   /// The final goal is reached within this distance; world units, finite, >= 0.
@@ -71,8 +78,10 @@ struct ArbitrationSettings {
   Status validate() const;
 };
 
-/// Paper Fig. 5: OA when the smallest reading is below D_sa, else SA. readings.size() == 6.
-MdpKind chooseMdp(Span<const double> readings, const ArbitrationSettings& settings = {});
+/// Paper Fig. 5: OA when the smallest reading is below D_sa, else SA; with acting == OA (the
+/// policy of the decision before), OA while it is below D_sa + releaseMargin. readings.size() == 6.
+MdpKind chooseMdp(Span<const double> readings, const ArbitrationSettings& settings = {},
+                  MdpKind acting = MdpKind::SubgoalApproaching);
 /// Tolerance for the current subgoal: finalGoalTolerance for the last one, else subgoalTolerance.
 inline double subgoalToleranceFor(bool isFinalGoal, const ArbitrationSettings& settings = {}) {
   return isFinalGoal ? settings.finalGoalTolerance : settings.subgoalTolerance;

@@ -1,8 +1,9 @@
 #include "policy/local_decision.h"
-#include "sgrl/portable_math.h"
 
 #include <cmath>
 #include <string>
+
+#include "sgrl/portable_math.h"
 
 namespace sgrl::detail {
 
@@ -31,7 +32,7 @@ Status checkDecisionParts(const DecisionParts& parts, const char* who) {
 }
 
 LocalDecision decide(const PhysicsScene& scene, const DecisionParts& parts, const RobotPose& pose, const Vec2* subgoal,
-                     std::size_t subgoalIndex, std::optional<Action> previousAction, BodyId self) {
+                     std::size_t subgoalIndex, const PreviousDecision& previous, BodyId self) {
   LocalDecision d;
   d.subgoalIndex = subgoalIndex;
   d.readings = parts.sensors->read(scene, pose, self);
@@ -39,14 +40,15 @@ LocalDecision decide(const PhysicsScene& scene, const DecisionParts& parts, cons
     d.subgoalDistance = portableHypot(subgoal->x - pose.x, subgoal->y - pose.y);
     d.subgoalAngle = signedAngleTo(pose.theta, subgoal->x - pose.x, subgoal->y - pose.y);
   }
-  d.mdp = parts.oa != nullptr ? chooseMdp(d.readings, parts.arbitration) : MdpKind::SubgoalApproaching;
+  const MdpKind acting = previous.action ? previous.mdp : MdpKind::SubgoalApproaching;
+  d.mdp = parts.oa != nullptr ? chooseMdp(d.readings, parts.arbitration, acting) : MdpKind::SubgoalApproaching;
   // checkDecisionParts matched each policy to its MDP, whose state has exactly these
   // inputs, so greedyAction cannot fail here.
   if (d.mdp == MdpKind::ObstacleAvoiding) {
-    d.action = parts.oa->greedyAction(d.readings, previousAction).value();
+    d.action = parts.oa->greedyAction(d.readings, previous.action).value();
   } else {
     const double state[] = {d.subgoalDistance, d.subgoalAngle};
-    d.action = parts.sa->greedyAction(state, previousAction).value();
+    d.action = parts.sa->greedyAction(state, previous.action).value();
   }
   return d;
 }

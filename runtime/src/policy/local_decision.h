@@ -20,9 +20,15 @@ struct DecisionParts {
 /// expects the sensors' range; else a BadArgument error prefixed with `who`.
 Status checkDecisionParts(const DecisionParts& parts, const char* who);
 
+/// The action and policy of the decision before (none: the first since the plan was made).
+struct PreviousDecision {
+  std::optional<Action> action;
+  MdpKind mdp = MdpKind::SubgoalApproaching;
+};
+
 /// Reads the sensors at pose and lets SA or OA choose (parts checked). subgoal: the one
 /// being approached (null once none is left: SA then sees distance and angle 0).
 LocalDecision decide(const PhysicsScene& scene, const DecisionParts& parts, const RobotPose& pose, const Vec2* subgoal,
-                     std::size_t subgoalIndex, std::optional<Action> previousAction, BodyId self);
+                     std::size_t subgoalIndex, const PreviousDecision& previous, BodyId self);
 
 }  // namespace sgrl::detail

@@ -47,7 +47,8 @@ void LocalPlanner::passReachedSubgoals() {
 
 LocalDecision LocalPlanner::decide() const {
   const Vec2* subgoal = subgoal_ < subgoals_.size() ? &subgoals_[subgoal_] : nullptr;
-  return detail::decide(scene_, {&sensors_, &sa_, oa_, arbitration_}, pose_, subgoal, subgoal_, previousAction_, self_);
+  return detail::decide(scene_, {&sensors_, &sa_, oa_, arbitration_}, pose_, subgoal, subgoal_,
+                        {previousAction_, previousMdp_}, self_);
 }
 
 LocalStep LocalPlanner::step() {
@@ -63,6 +64,7 @@ LocalStep LocalPlanner::step() {
   if (previousAction_ && *previousAction_ != s.decision.action) ++actionChanges_;
   if (s.decision.mdp == MdpKind::ObstacleAvoiding) ++oaDecisions_;
   previousAction_ = s.decision.action;
+  previousMdp_ = s.decision.mdp;
   ++decisions_;
   pose_ = motion.pose;
   s.to = pose_;

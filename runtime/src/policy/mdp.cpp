@@ -158,14 +158,17 @@ BasisSpec oaBasisSpec(const SensorSettings& sensors, const OaSettings& settings,
 
 Status ArbitrationSettings::validate() const {
   if (Status s = checkDistance("safeDistance", safeDistance); !s) return s;
+  if (Status s = checkDistance("releaseMargin", releaseMargin); !s) return s;
   if (Status s = checkDistance("subgoalTolerance", subgoalTolerance); !s) return s;
   return checkDistance("finalGoalTolerance", finalGoalTolerance);
 }
 
-MdpKind chooseMdp(Span<const double> readings, const ArbitrationSettings& settings) {
+MdpKind chooseMdp(Span<const double> readings, const ArbitrationSettings& settings, MdpKind acting) {
   SGRL_ASSERT(readings.size() == kOaInputCount);
   const double sMin = *std::min_element(readings.begin(), readings.end());
-  return sMin < settings.safeDistance ? MdpKind::ObstacleAvoiding : MdpKind::SubgoalApproaching;
+  const double threshold =
+      acting == MdpKind::ObstacleAvoiding ? settings.safeDistance + settings.releaseMargin : settings.safeDistance;
+  return sMin < threshold ? MdpKind::ObstacleAvoiding : MdpKind::SubgoalApproaching;
 }
 
 }  // namespace sgrl

@@ -581,7 +581,7 @@ void runFixedStep(NavWorldState& w) {
     if (!agent.alive || agent.status != AgentStatus::Moving || agent.stepsUntilDecision != 0) continue;
     const Vec2* subgoal = &agent.subgoals[agent.subgoalIndex];
     const LocalDecision d =
-        detail::decide(w.scene, agent.parts, agent.pose, subgoal, agent.subgoalIndex, agent.action, agent.body);
+        detail::decide(w.scene, agent.parts, agent.pose, subgoal, agent.subgoalIndex, {agent.action, agent.mdp}, agent.body);
     if (agent.action && *agent.action != d.action) ++agent.actionChanges;
     agent.action = d.action;
     agent.mdp = d.mdp;
