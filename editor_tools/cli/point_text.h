@@ -19,4 +19,9 @@ inline std::optional<Vec2> parsePoint(const std::string& text) {
   return Vec2{*x, *y};
 }
 
+/// A world point as "X,Y" (up to 12 significant digits: 3.5,3.5 reads back as typed).
+inline std::string pointText(Vec2 p) {
+  return tools::detail::formatNumber(p.x) + "," + tools::detail::formatNumber(p.y);
+}
+
 }  // namespace sgrl::cli

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <variant>
+#include <vector>
 
 namespace sgrl::tools {
 
@@ -100,6 +102,47 @@ void drawTrajectoryLayer(Canvas& canvas, std::span<const Vec2> points) {
   const Vec2 across{-direction.y * markerWorld, direction.x * markerWorld};
   canvas.setStrokeWidth(1.5 * width);
   canvas.drawSegment({end.x - across.x, end.y - across.y}, {end.x + across.x, end.y + across.y}, palette::kFinish);
+  canvas.setStrokeWidth(savedWidth);
+}
+
+namespace {
+
+// A shape's outline in world units, at its placement (local frame rotated, then moved).
+std::vector<Vec2> placedOutline(const PlacedObstacle& obstacle) {
+  std::vector<Vec2> local;
+  if (const auto* box = std::get_if<BoxShape>(&obstacle.shape)) {
+    local = {{-box->halfWidth, -box->halfHeight},
+             {box->halfWidth, -box->halfHeight},
+             {box->halfWidth, box->halfHeight},
+             {-box->halfWidth, box->halfHeight}};
+  } else if (const auto* polygon = std::get_if<PolygonShape>(&obstacle.shape)) {
+    local = polygon->vertices;
+  }
+  const double c = std::cos(obstacle.placement.angle), s = std::sin(obstacle.placement.angle);
+  const Vec2 at = obstacle.placement.position;
+  for (Vec2& p : local) p = {at.x + (c * p.x - s * p.y), at.y + (s * p.x + c * p.y)};
+  return local;
+}
+
+}  // namespace
+
+void drawObstacleLayer(Canvas& canvas, std::span<const PlacedObstacle> obstacles) {
+  for (const PlacedObstacle& obstacle : obstacles) {
+    if (const auto* circle = std::get_if<CircleShape>(&obstacle.shape)) {
+      canvas.drawCircle(obstacle.placement.position, circle->radius, palette::kObstacle, true);
+      continue;
+    }
+    const std::vector<Vec2> outline = placedOutline(obstacle);
+    canvas.drawPolygon(outline, palette::kObstacle, true);
+  }
+}
+
+void drawGoalLayer(Canvas& canvas, std::span<const Vec2> goals) {
+  const double savedWidth = canvas.strokeWidth();
+  const double width = defaultLineWidth(canvas);
+  canvas.setStrokeWidth(width);
+  const double radius = 3.0 * width / canvas.pixelsPerUnit();
+  for (Vec2 goal : goals) canvas.drawCircle(goal, radius, palette::kGoal, false);
   canvas.setStrokeWidth(savedWidth);
 }
 

@@ -14,24 +14,33 @@
 #include "render/canvas.h"
 #include "sgrl/debug_draw.h"
 #include "sgrl/grid.h"
+#include "sgrl/physics_scene.h"
 
 namespace sgrl::tools {
 
 namespace palette {
 inline constexpr Color kBlocked{0, 0, 0, 255};
 inline constexpr Color kFree{255, 255, 255, 255};
-inline constexpr Color kAlert{255, 236, 139, 255};    // light yellow
-inline constexpr Color kSubgoal{135, 206, 250, 255};  // light sky blue
-inline constexpr Color kEdge{220, 30, 30, 255};       // red
-inline constexpr Color kPath{30, 90, 230, 255};       // blue
-inline constexpr Color kTrajectory{0, 0, 0, 255};     // black
-inline constexpr Color kStart{20, 160, 60, 255};      // green start marker
-inline constexpr Color kFinish{200, 20, 20, 255};     // red finish line
-inline constexpr Color kCellLine{128, 128, 128, 90};  // faint cell borders
+inline constexpr Color kAlert{255, 236, 139, 255};     // light yellow
+inline constexpr Color kSubgoal{135, 206, 250, 255};   // light sky blue
+inline constexpr Color kEdge{220, 30, 30, 255};        // red
+inline constexpr Color kPath{30, 90, 230, 255};        // blue
+inline constexpr Color kTrajectory{0, 0, 0, 255};      // black
+inline constexpr Color kStart{20, 160, 60, 255};       // green start marker
+inline constexpr Color kFinish{200, 20, 20, 255};      // red finish line
+inline constexpr Color kCellLine{128, 128, 128, 90};   // faint cell borders
+inline constexpr Color kObstacle{120, 120, 120, 255};  // run-time obstacles (dropped boxes), grey
+inline constexpr Color kGoal{200, 20, 20, 255};        // red goal ring
 /// Darkest grey of a free cell in the distance layer, so that the cells next to
 /// obstacles stay distinguishable from the (black) obstacles themselves.
 inline constexpr int kDistanceMinGrey = 40;
 }  // namespace palette
+
+/// A run-time obstacle: its shape and where it is (as PhysicsScene / NavWorld take them).
+struct PlacedObstacle {
+  ObstacleShape shape;
+  Placement placement;
+};
 
 /// A subgoal-graph edge between two cells (drawn between their centres).
 struct CellEdge {
@@ -75,5 +84,11 @@ void drawPathLayer(Canvas& canvas, std::span<const Vec2> points);
 /// Figure 6: a trajectory as a black polyline through world points, a green disc
 /// at the start and a red finish line across the last heading at the end.
 void drawTrajectoryLayer(Canvas& canvas, std::span<const Vec2> points);
+
+/// Figure 7: run-time obstacles (boxes, circles, convex polygons) filled grey.
+void drawObstacleLayer(Canvas& canvas, std::span<const PlacedObstacle> obstacles);
+
+/// Goals as red rings, sized in pixels so they show at any map scale.
+void drawGoalLayer(Canvas& canvas, std::span<const Vec2> goals);
 
 }  // namespace sgrl::tools

@@ -6,6 +6,7 @@
 #include "sgrl/distance_map.h"
 #include "sgrl/mdp.h"
 #include "sgrl/subgoal_graph.h"
+#include "train/obstacle_drop.h"
 
 namespace sgrl::tools {
 
@@ -27,9 +28,9 @@ std::string cellText(Cell c) { return "(" + std::to_string(c.x) + ", " + std::to
 
 std::vector<Vec2> boxCentres(const std::vector<Vec2>& waypoints, double minSegment) {
   std::vector<Vec2> centres;
-  for (std::size_t i = 1; i < waypoints.size(); ++i) {
-    const Vec2 a = waypoints[i - 1], b = waypoints[i];
-    if (std::hypot(b.x - a.x, b.y - a.y) >= minSegment) centres.push_back({(a.x + b.x) / 2.0, (a.y + b.y) / 2.0});
+  for (const std::size_t i : longSegments(waypoints, minSegment)) {
+    const Vec2 a = waypoints[i], b = waypoints[i + 1];
+    centres.push_back({(a.x + b.x) / 2.0, (a.y + b.y) / 2.0});
   }
   return centres;
 }

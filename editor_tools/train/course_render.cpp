@@ -12,7 +12,6 @@ namespace sgrl::tools {
 
 namespace {
 
-constexpr Color kBox{120, 120, 120, 255};
 constexpr Color kStartMarker{220, 20, 20, 255};
 constexpr Color kFinishLine{255, 105, 180, 255};
 constexpr Color kArrival{20, 170, 60, 255};
@@ -43,7 +42,9 @@ Status writeCourseRunPng(const Course& course, const CourseRun& run, const std::
   Canvas canvas = Canvas::forGrid(course.map(), pixelsPerCell);
   drawAlertLayer(canvas, course.map(), course.planningGrid());
   const double half = course.settings().boxSide / 2.0;
-  for (Vec2 box : course.boxes()) drawSquare(canvas, box, half, kBox);
+  std::vector<PlacedObstacle> boxes;
+  for (Vec2 box : course.boxes()) boxes.push_back({BoxShape{half, half}, Placement{box, 0.0}});
+  drawObstacleLayer(canvas, boxes);
   const double width = defaultLineWidth(canvas);
   canvas.setStrokeWidth(width);
   drawPathLayer(canvas, course.waypoints());

@@ -1,0 +1,45 @@
+#pragma once
+// Seeded start-goal pairs for `sgrl run --pairs` and `--agents`: cell centres of the
+// largest connected component of a planning grid (conventions 2 moves: 8-connected, no
+// corner cutting), so that every start and goal is plannable and a path joins them.
+#include <cstddef>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "sgrl/grid.h"
+#include "sgrl/result.h"
+
+namespace sgrl::cli {
+
+/// The free cells of the largest 8-connected component of planning, in row-major order
+/// (ties: the component met first in row-major order).
+std::vector<Cell> largestComponent(const Grid& planning);
+
+struct RoutePair {
+  Vec2 from{};
+  Vec2 to{};
+};
+
+/// Draws pairs from one component, one after the other on rng: a start uniform over the
+/// component, then a goal uniform over its cells at least minLength (world units,
+/// straight line) from the start; a start with no such goal is drawn again.
+class RoutePairDraws {
+ public:
+  RoutePairDraws(const Grid& planning, std::vector<Cell> component, double minLength, std::uint64_t seed);
+  /// The next pair. Error (naming --min-length) when 100 starts in a row had no goal far
+  /// enough, or the component is empty.
+  Result<RoutePair> next();
+  /// Straight-line extent of the component's bounding box, world units (an upper bound
+  /// on any pair's length).
+  double span() const { return span_; }
+
+ private:
+  const Grid& planning_;
+  std::vector<Cell> component_;
+  double minLength_;
+  double span_ = 0.0;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace sgrl::cli
