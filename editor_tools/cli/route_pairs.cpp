@@ -40,8 +40,7 @@ std::vector<Cell> largestComponent(const Grid& planning) {
   return best;
 }
 
-RoutePairDraws::RoutePairDraws(const Grid& planning, std::vector<Cell> component, double minLength,
-                               std::uint64_t seed)
+RoutePairDraws::RoutePairDraws(const Grid& planning, std::vector<Cell> component, double minLength, std::uint64_t seed)
     : planning_(planning), component_(std::move(component)), minLength_(minLength), rng_(seed) {
   if (component_.empty()) return;
   Cell lo = component_.front(), hi = lo;
@@ -70,8 +69,8 @@ Result<RoutePair> RoutePairDraws::next() {
   }
   return Error{"--min-length " + tools::detail::formatNumber(minLength_) + ": " + std::to_string(kStartDraws) +
                " random starts had no goal that far in the level's largest connected region (" +
-               std::to_string(component_.size()) + " planning cells, spanning " +
-               tools::detail::formatNumber(span_) + " world units); lower --min-length"};
+               std::to_string(component_.size()) + " planning cells, spanning " + tools::detail::formatNumber(span_) +
+               " world units); lower --min-length"};
 }
 
 }  // namespace sgrl::cli

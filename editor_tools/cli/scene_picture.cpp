@@ -9,8 +9,7 @@ namespace sgrl::cli {
 
 Status writeScenePng(const NavAsset& asset, const std::vector<const RouteRun*>& routes, const std::string& path) {
   const Grid& grid = asset.grid();
-  const double pixelsPerCell =
-      tools::autoPixelsPerCell(grid.width(), grid.height(), 1, tools::PanelArrangement::Row);
+  const double pixelsPerCell = tools::autoPixelsPerCell(grid.width(), grid.height(), 1, tools::PanelArrangement::Row);
   tools::Canvas canvas = tools::Canvas::forGrid(grid, pixelsPerCell);
   tools::drawAlertLayer(canvas, grid, asset.planningGrid());
   std::vector<tools::PlacedObstacle> obstacles;

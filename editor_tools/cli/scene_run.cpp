@@ -146,8 +146,8 @@ Result<CrowdRun> runCrowd(const std::shared_ptr<const NavAsset>& asset, const Cr
       arrived += run.arrived() ? 1 : 0;
     }
     if (progress && world.simulatedSeconds() >= nextProgress) {
-      progress(std::to_string(static_cast<int>(world.simulatedSeconds())) + " s simulated, " +
-               std::to_string(arrived) + " of " + std::to_string(ids.size()) + " arrived");
+      progress(std::to_string(static_cast<int>(world.simulatedSeconds())) + " s simulated, " + std::to_string(arrived) +
+               " of " + std::to_string(ids.size()) + " arrived");
       nextProgress += 10.0;
     }
   }

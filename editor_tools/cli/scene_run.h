@@ -44,9 +44,9 @@ struct RouteRun {
   std::vector<Vec2> planPoints;  ///< the start, then the subgoal sequence (the goal last), world units
   std::vector<tools::DroppedBox> boxes;
   AgentState final;
-  std::vector<RobotPose> poses;      ///< the start, then the pose after every fixed step
-  std::string trajectoryBytes;       ///< x, y, theta of every pose as exact doubles
-  double trajectoryLength = 0.0;     ///< world units
+  std::vector<RobotPose> poses;   ///< the start, then the pose after every fixed step
+  std::string trajectoryBytes;    ///< x, y, theta of every pose as exact doubles
+  double trajectoryLength = 0.0;  ///< world units
   double simSeconds = 0.0;
   double timeLimitSeconds = 0.0;
   bool arrived() const { return final.status == AgentStatus::Arrived; }
@@ -58,7 +58,7 @@ struct RouteRun {
 Result<RouteRun> runRoute(const std::shared_ptr<const NavAsset>& asset, const RouteSpec& spec);
 
 struct CrowdSpec {
-  int agents = 1;         ///< >= 1
+  int agents = 1;  ///< >= 1
   /// Least straight-line distance of each agent's goal from its start, world units, >= 0;
   /// 0: half the extent of the largest connected region, so that routes cross the level.
   double minLength = 0.0;
@@ -68,8 +68,8 @@ struct CrowdSpec {
 };
 
 struct CrowdRun {
-  std::vector<RouteRun> agents;   ///< per agent: plan, final state, trajectory (poses if kept)
-  std::string trajectoryBytes;    ///< every agent's x, y, theta, in slot order, after each fixed step
+  std::vector<RouteRun> agents;  ///< per agent: plan, final state, trajectory (poses if kept)
+  std::string trajectoryBytes;   ///< every agent's x, y, theta, in slot order, after each fixed step
   double simSeconds = 0.0;
   double timeLimitSeconds = 0.0;
   std::vector<double> stepMilliseconds;  ///< wall time of each fixed step

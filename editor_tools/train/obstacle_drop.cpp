@@ -136,8 +136,7 @@ std::vector<DroppedBox> dropBoxesOnPlan(const Grid& obstacles, const std::vector
   const Vec2 start = plan.front(), goal = plan.back();
   for (const DroppedBox& box : candidates) {
     if (placed.size() >= static_cast<std::size_t>(settings.count)) break;
-    if (distanceToBox(start, box) < settings.endClearance || distanceToBox(goal, box) < settings.endClearance)
-      continue;
+    if (distanceToBox(start, box) < settings.endClearance || distanceToBox(goal, box) < settings.endClearance) continue;
     // Boxes keep a passage apart, so that two of them never close one between them.
     const DroppedBox grown{box.centre, box.halfWidth + settings.passageWidth, box.halfHeight + settings.passageWidth};
     const bool crowded = std::any_of(placed.begin(), placed.end(),
