@@ -50,7 +50,8 @@ TEST(PortableMath, Atan2IsWithinTwoUlpsInEveryQuadrant) {
     std::uniform_real_distribution<double> coordinate(-scale, scale);
     for (int i = 0; i < 300000; ++i) {
       const double y = coordinate(rng), x = coordinate(rng);
-      worst = std::max(worst, ulpError(portableAtan2(y, x), atan2l(static_cast<long double>(y), static_cast<long double>(x))));
+      worst = std::max(worst,
+                       ulpError(portableAtan2(y, x), atan2l(static_cast<long double>(y), static_cast<long double>(x))));
     }
   }
   EXPECT_LE(worst, kMaxUlps);
@@ -62,8 +63,8 @@ TEST(PortableMath, ExactValuesAndSpecialArgumentsMatchTheCLibrary) {
   EXPECT_TRUE(std::signbit(portableSin(-0.0)));
   EXPECT_EQ(portableCos(0.0), 1.0);
   EXPECT_EQ(portableSin(1e-300), 1e-300);
-  const double inputs[] = {0.0, -0.0, 1.0, -1.0, std::numeric_limits<double>::infinity(),
-                           -std::numeric_limits<double>::infinity()};
+  const double inputs[] = {
+      0.0, -0.0, 1.0, -1.0, std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   for (double y : inputs)
     for (double x : inputs) {
       const double ours = portableAtan2(y, x), theirs = std::atan2(y, x);

@@ -17,8 +17,8 @@ namespace {
 constexpr double kPi = 3.14159265358979311600e+00;
 constexpr double kHalfPi = 1.57079632679489655800e+00;
 constexpr double kTwoOverPi = 6.36619772367581382433e-01;
-constexpr double kPiLow = 1.2246467991473532e-16;      // pi - kPi
-constexpr double kHalfPiLow = 6.123233995736766e-17;   // pi/2 - kHalfPi
+constexpr double kPiLow = 1.2246467991473532e-16;     // pi - kPi
+constexpr double kHalfPiLow = 6.123233995736766e-17;  // pi/2 - kHalfPi
 // pi/2 = kHalfPi1 + kHalfPi2 + kHalfPi3 (+ far smaller): the first two have 33 bits.
 constexpr double kHalfPi1 = 1.57079632673412561417e+00;
 constexpr double kHalfPi2 = 6.07710050630396597660e-11;
@@ -27,9 +27,8 @@ constexpr double kReductionLimit = 1048576.0 * kHalfPi;  // |n| < 2^20
 
 /// sin(x) + (the correction y): |x| <= pi/4, y the reduction's tail.
 double kernelSin(double x, double y) {
-  constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
-                   S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
-                   S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+  constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03, S3 = -1.98412698298579493134e-04,
+                   S4 = 2.75573137070700676789e-06, S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
   const double z = x * x;
   const double v = z * x;
   const double r = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
@@ -37,9 +36,8 @@ double kernelSin(double x, double y) {
 }
 
 double kernelCos(double x, double y) {
-  constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
-                   C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
-                   C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
+  constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03, C3 = 2.48015872894767294178e-05,
+                   C4 = -2.75573143513906633035e-07, C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
   const double z = x * x;
   const double r = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
   const double halfZ = 0.5 * z;
@@ -78,15 +76,15 @@ int reduce(double x, double& head, double& tail) {
 double atanUnit(double t) {
   static constexpr double kAtanHi[5] = {0.0, 0.24497866312686414, 0.4636476090008061, 0.6435011087932844,
                                         0.7853981633974483};
-  static constexpr double kAtanLo[5] = {0.0, 1.0698755618734451e-17, 2.2698777452961687e-17,
-                                        1.5834785051444286e-17, 3.061616997868383e-17};
+  static constexpr double kAtanLo[5] = {0.0, 1.0698755618734451e-17, 2.2698777452961687e-17, 1.5834785051444286e-17,
+                                        3.061616997868383e-17};
   const int quarter = static_cast<int>(std::floor(t * 4.0));  // 0..4
   const double c = 0.25 * quarter;
   const double u = quarter == 0 ? t : (t - c) / (1.0 + t * c);
   // Taylor: u - u^3/3 + ... + u^29/29 - u^31/31; the rest is below 1e-19 u for u < 1/4.
-  static constexpr double kTerms[15] = {-1.0 / 3,  1.0 / 5,  -1.0 / 7,  1.0 / 9,  -1.0 / 11,
-                                        1.0 / 13,  -1.0 / 15, 1.0 / 17, -1.0 / 19, 1.0 / 21,
-                                        -1.0 / 23, 1.0 / 25, -1.0 / 27, 1.0 / 29, -1.0 / 31};
+  static constexpr double kTerms[15] = {-1.0 / 3,  1.0 / 5,   -1.0 / 7,  1.0 / 9,   -1.0 / 11,
+                                        1.0 / 13,  -1.0 / 15, 1.0 / 17,  -1.0 / 19, 1.0 / 21,
+                                        -1.0 / 23, 1.0 / 25,  -1.0 / 27, 1.0 / 29,  -1.0 / 31};
   const double z = u * u;
   double sum = 0.0;
   for (int k = 14; k >= 0; --k) sum = z * (kTerms[k] + sum);
