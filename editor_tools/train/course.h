@@ -45,7 +45,16 @@ struct CourseSettings {
   AlertSettings alert;
   RobotSettings robot;
   SensorSettings sensors;
-  ArbitrationSettings arbitration;
+  /// The paper's Figure 5 rule (no release margin): Tables 6-8 evaluate trained policies
+  /// under the paper's planner. With the library default margin 0.5 the bundled pair's
+  /// row gains (docs/training-study.md) and the penalty-0.2 row loses.
+  ArbitrationSettings arbitration = paperArbitration();
+
+  static ArbitrationSettings paperArbitration() {
+    ArbitrationSettings paper;
+    paper.releaseMargin = 0.0;
+    return paper;
+  }
 };
 
 /// Centres of the boxes for a subgoal sequence (world points): the midpoint of every
