@@ -51,6 +51,7 @@ endif()
 
 find_package(box2d 2.4 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)  # NavWorld's decision workers (std::thread)
 
 include(GNUInstallDirs)
 add_subdirectory(runtime)

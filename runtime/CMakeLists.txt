@@ -1,6 +1,6 @@
 # The runtime a game links. Each folder under src/ is one module, built as its own
 # static library so that modules stay independent; sgrl::runtime bundles them all.
-# Dependencies: Box2D, zlib (CRC-32 of baked assets) and the standard library only
+# Dependencies: Box2D, zlib (CRC-32 of baked assets), the standard library and its threads only
 # (never editor_tools/).
 
 set(SGRL_RUNTIME_MODULES "")
@@ -45,7 +45,7 @@ sgrl_runtime_module(physics DEPS grid LIBS box2d::box2d)
 sgrl_runtime_module(robot DEPS grid physics)
 sgrl_runtime_module(policy DEPS robot)
 sgrl_runtime_module(asset DEPS grid distance subgoal policy LIBS ZLIB::ZLIB)
-sgrl_runtime_module(world DEPS asset policy robot physics)
+sgrl_runtime_module(world DEPS asset policy robot physics LIBS Threads::Threads)
 
 add_library(sgrl_runtime INTERFACE)
 add_library(sgrl::runtime ALIAS sgrl_runtime)

@@ -35,8 +35,14 @@
 // the agents whose pose changed (to sync renderers from one array). Both spans are valid
 // until the next call of step() or of any function that changes the world.
 //
-// Threading: one world is used from one thread; separate worlds are independent.
-// Deterministic: the same asset, calls and frame times give the same results bit for bit.
+// Threading: one world is used from one thread at a time (no call may overlap another on
+// the same world); separate worlds are independent, and NavAsset path queries are const
+// and may run in parallel. NavWorldDef::decisionWorkers > 1 makes step() share its
+// decision phase with threads the world owns; they are internal (they run only inside
+// step(), touch nothing of the host's, and are joined when the world is destroyed), so
+// the host's rules stay the same. A NavWorld stays movable.
+// Deterministic: the same asset, calls and frame times give the same results bit for bit,
+// for any decisionWorkers.
 //
 // Example (samples/hello_world.cpp is the whole program):
 //     auto asset = std::make_shared<const sgrl::NavAsset>(std::move(*sgrl::NavAsset::loadFile("office.nav")));
@@ -107,6 +113,26 @@ struct NavWorldDef {
   /// How far setGoal moves a blocked start or goal cell to a free one (conventions 4.3),
   /// cells; 0 to 64.
   int snapRadius = kDefaultSnapRadius;
+  /// Threads that run the decision phase (every due agent's sensors and policy), the
+  /// calling thread included; 1 to kMaxDecisionWorkers (64). Default 1: step() runs on the calling thread alone
+  /// and the world starts no thread. With n > 1, create() starts n - 1 threads that the
+  /// world owns: they sleep between fixed steps and are joined when the world is
+  /// destroyed. Results are the same bits for any count (decisions read a scene nothing
+  /// writes meanwhile and each writes only its own agent; moves stay sequential).
+  int decisionWorkers = 1;
+  /// Spreads the agents' decisions evenly over the fixed steps of a decision interval, so
+  /// that a crowd whose goals were set at once does not decide all in the same steps
+  /// (about 1/5 of the agents per fixed step instead of all of them every 5th step).
+  /// An agent still decides at once after setGoal, teleport, a re-plan or a blocked
+  /// move; its following decisions fall on the fixed steps whose number is its slot
+  /// index modulo the steps of its decision interval, so the action chosen first is held
+  /// 1 to 5 fixed steps instead of 5, and every later one exactly 5. Fixed step numbers
+  /// and slot indices only: still independent of frame times. Default off: the paper
+  /// holds every action for the whole decision interval (0.5 s), and existing
+  /// trajectories stay as they were; turn it on for crowds.
+  bool staggerDecisions = false;
+  /// The most decisionWorkers accepted.
+  static constexpr int kMaxDecisionWorkers = 64;
   /// Ok, or an error naming the bad field, its value and its limits.
   Status validate() const;
 };

@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "physics/free_space_index.h"
 #include "physics/shape_validation.h"
 #include "sgrl/detail/assert.h"
 
@@ -45,6 +46,25 @@ struct PhysicsScene::Impl {
   std::vector<Slot> slots;
   std::vector<std::uint32_t> freeSlots;  // LIFO: deterministic reuse order
   int pendingMoves = 0;
+  physics::FreeSpaceIndex freeSpace;  // skips the exact disk query where nothing is near
+
+  // Tells the free-space index where slot's body now is, as Box2D stores it (floats).
+  void indexBody(std::uint32_t slot) {
+    const b2Body* body = slots[slot].body;
+    if (slots[slot].kind == BodyKind::Agent) {
+      const b2Fixture* fixture = body->GetFixtureList();
+      freeSpace.placeAgent(slot, fromB2(body->GetPosition()), fixture->GetShape()->m_radius);
+      return;
+    }
+    physics::Bounds bounds{{HUGE_VAL, HUGE_VAL}, {-HUGE_VAL, -HUGE_VAL}};
+    for (const b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+      b2AABB box;
+      f->GetShape()->ComputeAABB(&box, body->GetTransform(), 0);
+      bounds.min = {std::min(bounds.min.x, double{box.lowerBound.x}), std::min(bounds.min.y, double{box.lowerBound.y})};
+      bounds.max = {std::max(bounds.max.x, double{box.upperBound.x}), std::max(bounds.max.y, double{box.upperBound.y})};
+    }
+    freeSpace.placeObstacle(slot, bounds);
+  }
 
   void flushBroadPhase() {
     world->Step(0.0f, 0, 0);
@@ -248,6 +268,7 @@ PhysicsScene::PhysicsScene(const Grid& grid)
     addBoxFixture(impl_->boundaryBody, {lo.x, hi.y}, {hi.x, hi.y + t});          // top
   }
   impl_->flushBroadPhase();
+  impl_->freeSpace = physics::FreeSpaceIndex(grid);
 }
 
 PhysicsScene::~PhysicsScene() = default;
@@ -312,6 +333,7 @@ Result<BodyId> PhysicsScene::insertBody(BodyKind kind, const ObstacleShape& shap
   slot.body = impl_->world->CreateBody(&def);
   slot.kind = kind;
   physics::attachShape(slot.body, shape);
+  impl_->indexBody(index);
   ++liveBodies_;
   impl_->noteMove();
   return BodyId{index + 1, slot.generation};
@@ -322,6 +344,7 @@ Status PhysicsScene::move(BodyId body, Placement placement) {
   if (!slot) return staleHandle("move", body);
   if (Status s = checkPlacement(placement); !s) return s;
   slot->body->SetTransform(toB2(placement.position), static_cast<float>(placement.angle));
+  impl_->indexBody(body.index1 - 1);
   impl_->noteMove();
   return {};
 }
@@ -330,6 +353,7 @@ Status PhysicsScene::remove(BodyId body) {
   Slot* slot = liveSlot(body);
   if (!slot) return staleHandle("remove", body);
   impl_->world->DestroyBody(slot->body);
+  impl_->freeSpace.remove(body.index1 - 1);
   slot->body = nullptr;
   ++slot->generation;
   impl_->freeSlots.push_back(body.index1 - 1);
@@ -421,9 +445,13 @@ void PhysicsScene::castFan(Vec2 from, Span<const Vec2> directions, double maxDis
 
 std::optional<DiskContact> PhysicsScene::diskOverlap(Vec2 centre, double radius, BodyId ignore) const {
   SGRL_ASSERT(radius > 0.0);
+  const b2Body* ignored = impl_->bodyToIgnore(ignore);
+  // Most disks of a crowd's moves are far from everything: proven cheaply, same answer.
+  if (impl_->freeSpace.surelyFree(centre, radius, ignored != nullptr ? std::int64_t{ignore.index1} - 1 : -1))
+    return std::nullopt;
   const b2Vec2 c = toB2(centre);
   const auto r = static_cast<float>(radius);
-  DiskOverlapFinder finder(c, r, impl_->bodyToIgnore(ignore));
+  DiskOverlapFinder finder(c, r, ignored);
   b2AABB box;
   box.lowerBound = c - b2Vec2(r, r);
   box.upperBound = c + b2Vec2(r, r);

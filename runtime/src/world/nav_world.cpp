@@ -11,6 +11,7 @@
 
 #include "policy/local_decision.h"
 #include "sgrl/sensors.h"
+#include "world/decision_workers.h"
 
 namespace sgrl {
 
@@ -73,6 +74,7 @@ struct NavWorldState {
   std::vector<NavEvent> events;
   std::vector<NavEvent> pendingEvents;  ///< raised between steps (setGoal), sent with the next step
   std::vector<AgentId> moved;
+  std::unique_ptr<DecisionWorkers> workers;  ///< null with one decision worker (the caller)
 
   NavWorldState(std::shared_ptr<const NavAsset> a, const NavWorldDef& d, RangeSensors s)
       : asset(std::move(a)), def(d), scene(asset->grid()), sensors(std::move(s)) {}
@@ -219,6 +221,9 @@ Status NavWorldDef::validate() const {
   if (snapRadius < 0 || snapRadius > 64)
     return Error{"NavWorldDef.snapRadius is " + std::to_string(snapRadius) + "; expected 0 to 64 cells (default " +
                  std::to_string(kDefaultSnapRadius) + ")"};
+  if (decisionWorkers < 1 || decisionWorkers > kMaxDecisionWorkers)
+    return Error{"NavWorldDef.decisionWorkers is " + std::to_string(decisionWorkers) + "; expected 1 to " +
+                 std::to_string(kMaxDecisionWorkers) + " threads, the calling one included (default 1)"};
   return {};
 }
 
@@ -261,6 +266,11 @@ Result<NavWorld> NavWorld::create(std::shared_ptr<const NavAsset> asset, const N
   auto state = std::make_unique<NavWorldState>(std::move(asset), def, std::move(*sensors));
   const detail::DecisionParts parts{&state->sensors, &state->asset->saPolicy().policy, &oa, {}};
   if (Status s = detail::checkDecisionParts(parts, "NavWorld::create"); !s) return s.error();
+  if (def.decisionWorkers > 1) {
+    Result<std::unique_ptr<detail::DecisionWorkers>> workers = detail::DecisionWorkers::start(def.decisionWorkers);
+    if (!workers) return Error{"NavWorld::create: " + workers.message()};
+    state->workers = std::move(*workers);
+  }
   state->tag = nextWorldTag();
   state->fixedStepNanoseconds = std::llround(def.fixedStepSeconds * 1e9);
   return NavWorld(std::move(state));
@@ -538,20 +548,60 @@ void checkProgress(NavWorldState& w, AgentSlot& agent, AgentId id) {
   w.events.push_back(eventOf(NavEventKind::Stuck, agent, id));
 }
 
+/// Fixed steps from this one to the agent's next decision (1 to stepsPerDecision).
+/// Staggered: the next fixed step whose number is the slot index modulo the interval.
+int stepsToNextDecision(const NavWorldState& w, const AgentSlot& agent, std::size_t index) {
+  const std::int64_t n = agent.stepsPerDecision;
+  if (!w.def.staggerDecisions) return static_cast<int>(n);
+  const std::int64_t phase = static_cast<std::int64_t>(index % static_cast<std::size_t>(n));
+  const std::int64_t wait = ((phase - w.fixedStepsRun) % n + n) % n;
+  return static_cast<int>(wait == 0 ? n : wait);
+}
+
+/// The decision of slot index if one is due: reads the scene and writes only this slot
+/// (so that any number of slots may decide at once on different threads).
+void decideIfDue(NavWorldState& w, std::size_t index) {
+  AgentSlot& agent = w.agents[index];
+  if (!agent.alive || agent.status != AgentStatus::Moving || agent.stepsUntilDecision != 0) return;
+  const Vec2* subgoal = &agent.subgoals[agent.subgoalIndex];
+  const LocalDecision d =
+      detail::decide(w.scene, agent.parts, agent.pose, subgoal, agent.subgoalIndex, agent.action, agent.body);
+  if (agent.action && *agent.action != d.action) ++agent.actionChanges;
+  agent.action = d.action;
+  agent.mdp = d.mdp;
+  ++agent.decisions;
+  agent.stepsUntilDecision = stepsToNextDecision(w, agent, index);
+}
+
+// Slots a worker takes at a time: enough to amortise the shared counter, few enough to
+// share out a crowd evenly.
+constexpr std::size_t kSlotsPerChunk = 32;
+
+/// The decision phase shared by the workers: each takes the next chunk of slots until none is left.
+struct DecisionRound {
+  NavWorldState* world;
+  std::atomic<std::size_t> nextSlot{0};
+};
+
+void decideChunks(void* context) {
+  DecisionRound& round = *static_cast<DecisionRound*>(context);
+  const std::size_t slots = round.world->agents.size();
+  for (;;) {
+    const std::size_t begin = round.nextSlot.fetch_add(kSlotsPerChunk, std::memory_order_relaxed);
+    if (begin >= slots) return;
+    const std::size_t end = std::min(slots, begin + kSlotsPerChunk);
+    for (std::size_t i = begin; i < end; ++i) decideIfDue(*round.world, i);
+  }
+}
+
 /// One fixed step: decisions first (on a scene nothing writes), then every moving agent
 /// in slot order holds its action for one step, unless that would overlap something.
 void runFixedStep(NavWorldState& w) {
-  // Deciding reads the scene and writes only the agent's own decision state.
-  for (AgentSlot& agent : w.agents) {
-    if (!agent.alive || agent.status != AgentStatus::Moving || agent.stepsUntilDecision != 0) continue;
-    const Vec2* subgoal = &agent.subgoals[agent.subgoalIndex];
-    const LocalDecision d =
-        detail::decide(w.scene, agent.parts, agent.pose, subgoal, agent.subgoalIndex, agent.action, agent.body);
-    if (agent.action && *agent.action != d.action) ++agent.actionChanges;
-    agent.action = d.action;
-    agent.mdp = d.mdp;
-    ++agent.decisions;
-    agent.stepsUntilDecision = agent.stepsPerDecision;
+  if (w.workers && w.agents.size() > kSlotsPerChunk) {
+    DecisionRound round{&w};
+    w.workers->run(decideChunks, &round);
+  } else {
+    for (std::size_t i = 0; i < w.agents.size(); ++i) decideIfDue(w, i);
   }
   const double dt = w.def.fixedStepSeconds;
   for (std::uint32_t i = 0; i < w.agents.size(); ++i) {
