@@ -105,12 +105,12 @@ void checkScene(const Grid& grid, Vec2 origin, double unit, std::uint64_t seed) 
       }
       const bool overlaps = scene.overlapsDisk(c, r, ignoreNear ? near.body : BodyId{});
       if (d < r - kSlack * unit) {
-        ASSERT_TRUE(overlaps) << "round " << round << ": disk (" << c.x << ", " << c.y << ") r " << r
-                              << " is " << d << " from something";
+        ASSERT_TRUE(overlaps) << "round " << round << ": disk (" << c.x << ", " << c.y << ") r " << r << " is " << d
+                              << " from something";
         ++overlapsSeen;
       } else if (d > r + kSlack * unit) {
-        ASSERT_FALSE(overlaps) << "round " << round << ": disk (" << c.x << ", " << c.y << ") r " << r
-                               << " is " << d << " from everything";
+        ASSERT_FALSE(overlaps) << "round " << round << ": disk (" << c.x << ", " << c.y << ") r " << r << " is " << d
+                               << " from everything";
         ++freeSeen;
       }
     }

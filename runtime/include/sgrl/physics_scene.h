@@ -21,7 +21,10 @@
 //   * rayCast / rayDistance: the closest hit along a segment (b2World::RayCast with a
 //     callback that clips the fraction). castFan: many rays from one origin (the sensors).
 //   * diskOverlap / overlapsDisk: does a disk touch anything (b2World::QueryAABB, then
-//     GJK b2Distance per candidate fixture).
+//     GJK b2Distance per candidate fixture). A free-space index of the scene's own (map
+//     clearance per cell, agent circles in buckets, obstacle boxes) first proves, where
+//     it can, that nothing is within the radius plus a margin beyond float rounding;
+//     there the exact query is skipped. The answers are the same bits either way.
 //
 // Box2D's polygon skin (b2_polygonRadius = 2 * b2_linearSlop = 0.01 world units): Box2D
 // polygon ray casts use the exact polygon (no skin), but b2TestOverlap inflates every
@@ -31,7 +34,9 @@
 // about 1e-7 relative to the coordinates, i.e. < 1e-4 on a 512-cell map).
 //
 // Units: world units (conventions 1; a cell is cellSize units), angles in radians CCW.
-// Threading: the const queries may run concurrently from several threads; add / move /
+// Threading: the const queries may run concurrently from several threads, except that
+// diskOverlap's exact path calls Box2D's b2Distance, which bumps unsynchronised global
+// counters (b2_gjkCalls): run overlap tests from one thread at a time. add / move /
 // remove need exclusive access. Results are deterministic: same scene, same calls,
 // same bits.
 //
@@ -167,7 +172,7 @@ class PhysicsScene {
   /// Live obstacles plus agents.
   std::size_t bodyCount() const { return liveBodies_; }
 
-  // --- queries (const, thread-safe with each other) ------------------------------
+  // --- queries (const; see Threading above for which may run concurrently) ------
   /// Closest hit on the segment from -> to, skipping body `ignore` (null or stale:
   /// skips nothing). Shapes containing `from` are not hit (Box2D ray-cast rule).
   std::optional<RayHit> rayCast(Vec2 from, Vec2 to, BodyId ignore = {}) const;
