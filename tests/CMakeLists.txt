@@ -73,7 +73,9 @@ if(TARGET sgrl AND NOT SGRL_SANITIZE)
 endif()
 
 # Benchmarks: tests/bench/<name>.cpp -> bench_<name>. A short smoke run per benchmark
-# joins ctest in optimised builds (timings are never asserted).
+# joins ctest in optimised builds (timings are never asserted). A benchmark of fixed
+# length (Iterations(1)) ignores --benchmark_min_time: its smoke run skips the longest.
+set(SGRL_BENCH_SMOKE_FILTER_nav_world "--benchmark_filter=-agents:10000/")  # 10,000-agent frames: ~45 s
 file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp")
 foreach(source IN LISTS bench_sources)
   get_filename_component(name "${source}" NAME_WE)
@@ -81,7 +83,7 @@ foreach(source IN LISTS bench_sources)
   target_link_libraries(bench_${name} PRIVATE sgrl::runtime ${SGRL_TOOL_LIBRARIES}
     sgrl_test_support benchmark::benchmark sgrl_warnings)
   if(NOT SGRL_SANITIZE)
-    add_test(NAME bench.${name}.smoke COMMAND bench_${name} --benchmark_min_time=0.001)
+    add_test(NAME bench.${name}.smoke COMMAND bench_${name} --benchmark_min_time=0.001 ${SGRL_BENCH_SMOKE_FILTER_${name}})
     set_tests_properties(bench.${name}.smoke PROPERTIES TIMEOUT 600 LABELS bench)
   endif()
 endforeach()
