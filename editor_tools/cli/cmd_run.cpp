@@ -374,6 +374,8 @@ int run(RunOptions options) {
     return badInput("--max-seconds is not valid; expected simulated seconds > 0 (0: from the plan's length)");
   if (options.replan != "on" && options.replan != "off")
     return badInput("--replan '" + options.replan + "' is not valid; expected on or off");
+  if (!(options.agent.releaseMargin >= 0.0) || !std::isfinite(options.agent.releaseMargin))
+    return badInput("--release-margin is not valid; expected world units >= 0 (0: the paper's Figure 5 rule)");
   options.agent.replan = options.replan == "on";
   if (options.obstacles < 0)
     return badInput("--obstacles " + std::to_string(options.obstacles) + " is not valid; expected a count >= 0");
@@ -427,6 +429,10 @@ const CommandRegistration registration{
       sub.add_option("--replan", options->replan,
                      "on: a stuck agent (10 s without progress) plans again once from where it is; off: it stops, "
                      "as in the paper")
+          ->capture_default_str();
+      sub.add_option("--release-margin", options->agent.releaseMargin,
+                     "OA, once acting, keeps acting until the nearest reading is D_sa + this (world units); 0 is "
+                     "the paper's Figure 5 rule")
           ->capture_default_str();
       sub.add_option("--obstacles", options->obstacles,
                      "Drop up to K boxes on the planned subgoal sequence after planning (Figure 7): each on a segment "

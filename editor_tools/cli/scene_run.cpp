@@ -31,6 +31,7 @@ AgentDef agentDef(const AgentOptions& options, Vec2 from) {
   def.pose = {from.x, from.y, options.heading};
   def.useObstacleAvoidance = !options.saOnly;
   def.replanWhenStuck = options.replan;
+  def.arbitration.releaseMargin = options.releaseMargin;
   return def;
 }
 

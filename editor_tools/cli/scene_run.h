@@ -32,6 +32,8 @@ struct AgentOptions {
   bool saOnly = false;      ///< drive with the SA policy alone
   bool replan = true;       ///< a stuck agent plans again once
   double maxSeconds = 0.0;  ///< simulated seconds; 0: defaultTimeLimit of the (longest) plan
+  /// ArbitrationSettings::releaseMargin, world units (0: the paper's Figure 5 rule).
+  double releaseMargin = ArbitrationSettings{}.releaseMargin;
 };
 
 struct RouteSpec {
