@@ -46,6 +46,8 @@ struct RunOptions {
   int pairs = 0;
   double minLength = 0.0;
   int agents = 1;
+  int workers = 1;
+  bool stagger = false;
   CLI::Option* seedOption = nullptr;
   CLI::Option* minLengthOption = nullptr;
 };
@@ -301,6 +303,8 @@ int runAgents(const RunOptions& options, const std::shared_ptr<const NavAsset>& 
   spec.seed = options.seed;
   spec.agent = options.agent;
   spec.keepTrajectories = !options.pngPath.empty() || !options.trajectoryPath.empty();
+  spec.world.decisionWorkers = options.workers;
+  spec.world.staggerDecisions = options.stagger;
   tools::TerminalProgress progress(false);
   Result<CrowdRun> crowd = runCrowd(asset, spec, [&](const std::string& line) { progress.update(line); });
   progress.finish();
@@ -374,6 +378,8 @@ int run(RunOptions options) {
     return badInput("--max-seconds is not valid; expected simulated seconds > 0 (0: from the plan's length)");
   if (options.replan != "on" && options.replan != "off")
     return badInput("--replan '" + options.replan + "' is not valid; expected on or off");
+  if (!(options.agent.stuckSeconds > 0.0) || !std::isfinite(options.agent.stuckSeconds))
+    return badInput("--stuck-seconds is not valid; expected simulated seconds > 0 (default 10)");
   if (!(options.agent.releaseMargin >= 0.0) || !std::isfinite(options.agent.releaseMargin))
     return badInput("--release-margin is not valid; expected world units >= 0 (0: the paper's Figure 5 rule)");
   options.agent.replan = options.replan == "on";
@@ -395,6 +401,11 @@ int run(RunOptions options) {
   if ((crowd || options.pairs > 0) && givenRoute)
     return badInput(std::string(crowd ? "--agents" : "--pairs") +
                     " draws its own starts and goals; leave out --from and --to");
+  if (options.workers < 1 || options.workers > NavWorldDef::kMaxDecisionWorkers)
+    return badInput("--workers " + std::to_string(options.workers) + " is not valid; expected 1 to " +
+                    std::to_string(NavWorldDef::kMaxDecisionWorkers));
+  if (!crowd && (options.workers != 1 || options.stagger))
+    return badInput("--workers and --stagger apply to --agents crowds; add --agents N");
   if (crowd && options.seedOption->count() == 0)
     return badInput("--agents " + std::to_string(options.agents) + " needs --seed S for its random starts and goals");
   if (crowd && options.obstacles > 0)
@@ -430,6 +441,10 @@ const CommandRegistration registration{
                      "on: a stuck agent (10 s without progress) plans again once from where it is; off: it stops, "
                      "as in the paper")
           ->capture_default_str();
+      sub.add_option("--stuck-seconds", options->agent.stuckSeconds,
+                     "Seconds without getting 0.1 closer to the current subgoal after which an agent is stuck "
+                     "(re-plans once with --replan on, else stops)")
+          ->capture_default_str();
       sub.add_option("--release-margin", options->agent.releaseMargin,
                      "OA, once acting, keeps acting until the nearest reading is D_sa + this (world units); 0 is "
                      "the paper's Figure 5 rule")
@@ -455,6 +470,12 @@ const CommandRegistration registration{
                      "N agents at once in one world (N > 1 needs --seed): seeded starts, goals far from them, "
                      "stepped together; arrival, blocked moves, switching and the wall time per 0.1 s step")
           ->capture_default_str();
+      sub.add_option("--workers", options->workers,
+                     "--agents: threads for the decision phase (NavWorldDef::decisionWorkers; same results for any "
+                     "count)")
+          ->capture_default_str();
+      sub.add_flag("--stagger", options->stagger,
+                   "--agents: spread the agents' decisions over the fixed steps (NavWorldDef::staggerDecisions)");
       sub.add_flag("--json", options->json, "Print the report as JSON (progress, if any, goes to stderr)");
       sub.add_option("--trajectory", options->trajectoryPath,
                      "Write the trajectory as CSV (t,x,y,theta per 0.1 s; with a route or agent column first for "

@@ -32,6 +32,7 @@ AgentDef agentDef(const AgentOptions& options, Vec2 from) {
   def.useObstacleAvoidance = !options.saOnly;
   def.replanWhenStuck = options.replan;
   def.arbitration.releaseMargin = options.releaseMargin;
+  def.stuckSeconds = options.stuckSeconds;
   return def;
 }
 
@@ -89,7 +90,7 @@ Result<RouteRun> runRoute(const std::shared_ptr<const NavAsset>& asset, const Ro
 
 Result<CrowdRun> runCrowd(const std::shared_ptr<const NavAsset>& asset, const CrowdSpec& spec,
                           const std::function<void(const std::string&)>& progress) {
-  Result<NavWorld> created = NavWorld::create(asset);
+  Result<NavWorld> created = NavWorld::create(asset, spec.world);
   if (!created) return created.error();
   NavWorld& world = *created;
   const Grid& planning = asset->planningGrid();

@@ -34,6 +34,7 @@ struct AgentOptions {
   double maxSeconds = 0.0;  ///< simulated seconds; 0: defaultTimeLimit of the (longest) plan
   /// ArbitrationSettings::releaseMargin, world units (0: the paper's Figure 5 rule).
   double releaseMargin = ArbitrationSettings{}.releaseMargin;
+  double stuckSeconds = AgentDef{}.stuckSeconds;  ///< AgentDef::stuckSeconds
 };
 
 struct RouteSpec {
@@ -69,6 +70,7 @@ struct CrowdSpec {
   std::uint64_t seed = 0;
   AgentOptions agent;
   bool keepTrajectories = false;  ///< record every agent's positions (for a picture or CSV)
+  NavWorldDef world;              ///< decision workers, staggering
 };
 
 struct CrowdRun {
