@@ -7,7 +7,7 @@ JOBS         ?= $(shell nproc)
 WERROR       ?= ON
 CMAKE_FLAGS  ?=
 
-.PHONY: all deps configure build demo test test-sanitize test-clang format format-check tidy bench clean
+.PHONY: all deps configure build demo samples sample-building sample-dynamic sample-crowd test test-sanitize test-clang format format-check tidy bench clean
 
 all: build
 
@@ -25,6 +25,16 @@ build: configure
 demo: build
 	@bash tools/demo.sh $(BUILD_DIR)
 
+# The sample scenes of samples/ (they read ../shared/maps, or SGRL_MAPS): each writes its
+# JSON report and picture under $(BUILD_DIR)/samples and prints its figures.
+sample-building: build
+	@bash samples/building/run.sh $(BUILD_DIR)
+sample-dynamic: build
+	@bash samples/dynamic/run.sh $(BUILD_DIR)
+sample-crowd: build
+	@bash samples/crowd/run.sh $(BUILD_DIR)
+samples: sample-building sample-dynamic sample-crowd
+
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
@@ -32,14 +42,14 @@ test-sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Debug -DSGRL_SANITIZE=ON -DSGRL_WERROR=$(WERROR) $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS) -LE bench
+	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS) -LE "bench|sample"
 
 # The second compiler: the whole suite built with clang (warnings as errors), in $(CLANG_DIR).
 test-clang: deps
 	CC=clang CXX=clang++ cmake -S . -B $(CLANG_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSGRL_WERROR=$(WERROR) \
 	  -DCMAKE_EXPORT_COMPILE_COMMANDS=ON $(CMAKE_FLAGS)
 	cmake --build $(CLANG_DIR) -j $(JOBS)
-	ctest --test-dir $(CLANG_DIR) --output-on-failure -j $(JOBS) -LE "bench|embed"
+	ctest --test-dir $(CLANG_DIR) --output-on-failure -j $(JOBS) -LE "bench|embed|sample"
 
 # House style (.clang-format): `make format` rewrites the sources, `make format-check` fails on any difference.
 SOURCES = git ls-files '*.c' '*.cpp' '*.h'

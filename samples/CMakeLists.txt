@@ -1,4 +1,5 @@
-# Headless sample scenes. Each sample is a folder with its data; runners come with the product issue.
+# Headless sample scenes. Each sample is a folder with its data and a run.sh (make
+# sample-building, sample-dynamic, sample-crowd; make demo is the office).
 
 # HelloWorld: the whole host set-up (load a level, add an NPC, step to its goal), run by
 # ctest on the office level that `sgrl bake` makes first.
@@ -12,4 +13,14 @@ if(TARGET sgrl AND SGRL_BUILD_TESTS)
   add_test(NAME samples.hello_world COMMAND hello_world "${office_nav}")
   set_tests_properties(samples.hello_world PROPERTIES FIXTURES_REQUIRED office_nav
     PASS_REGULAR_EXPRESSION "arrived after")
+endif()
+
+# The building sample, quick (3 routes), when the shared maps are there: in the paper's
+# regime every route must arrive with 0 blocked moves (Tables 3-4), so the script fails
+# otherwise. Label "sample": the sanitizer and clang runs leave it out (a Debug ASan build
+# drives the 1165 x 945 building too slowly).
+if(TARGET sgrl AND SGRL_BUILD_TESTS AND EXISTS "${SGRL_SHARED_MAPS_DIR}/ros/willow-full-0.05.yaml")
+  add_test(NAME samples.building_quick COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/building/run.sh" "${PROJECT_BINARY_DIR}")
+  set_tests_properties(samples.building_quick PROPERTIES LABELS sample TIMEOUT 600
+    ENVIRONMENT "SGRL_SAMPLE_PAIRS=3;SGRL_MAPS=${SGRL_SHARED_MAPS_DIR}" PASS_REGULAR_EXPRESSION "arrived +3 of 3")
 endif()

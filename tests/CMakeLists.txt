@@ -43,6 +43,12 @@ sgrl_test_folder(render LIBS sgrl::runtime sgrl_tools_render sgrl_tools_import s
 sgrl_test_folder(train LIBS sgrl::runtime sgrl_tools_train sgrl_tools_import)
 sgrl_test_folder(asset LIBS sgrl::runtime sgrl_tools_bake sgrl_tools_train sgrl_tools_import)
 sgrl_test_folder(world LIBS sgrl::runtime sgrl_tools_bake sgrl_tools_train sgrl_tools_import)
+# The golden scene again with glibc forced to its SSE2 math variants (docs/determinism.md):
+# the hash must not move with the CPU features the C library picks.
+if(TARGET test_world)
+  add_test(NAME world.golden_with_sse2_libm COMMAND test_world --gtest_filter=NavWorldGolden.*)
+  set_tests_properties(world.golden_with_sse2_libm PROPERTIES ENVIRONMENT "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-AVX")
+endif()
 
 # The plugin's C test, compiled by the C compiler only.
 add_executable(test_plugin_c "${PROJECT_SOURCE_DIR}/plugin/examples/c_smoke.c")

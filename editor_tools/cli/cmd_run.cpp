@@ -228,7 +228,9 @@ int runOneRoute(const RunOptions& options, const std::shared_ptr<const NavAsset>
 
 int runPairs(const RunOptions& options, const std::shared_ptr<const NavAsset>& asset, Vec2 size) {
   const Grid& planning = asset->planningGrid();
-  RoutePairDraws draws(planning, largestComponent(planning), options.minLength, options.seed);
+  RoutePairDraws draws(planning,
+                       cellsThatFit(largestComponent(planning), asset->distanceMap(), AgentDef{}.robot.radius),
+                       options.minLength, options.seed);
   if (options.minLength > draws.span())
     return badInput("--min-length " + formatNumber(options.minLength) +
                     " is longer than the level's largest connected region spans (" + formatNumber(draws.span()) +

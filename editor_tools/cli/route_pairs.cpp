@@ -10,6 +10,14 @@
 
 namespace sgrl::cli {
 
+std::vector<Cell> cellsThatFit(const std::vector<Cell>& component, const DistanceMap& distances, double radius) {
+  const double needed = radius + distances.grid().cellSize() * 0.70710678118654757;
+  std::vector<Cell> out;
+  for (const Cell& c : component)
+    if (distances.distance(c.x, c.y) >= needed) out.push_back(c);
+  return out;
+}
+
 std::vector<Cell> largestComponent(const Grid& planning) {
   constexpr std::uint32_t kUnlabelled = 0;
   std::vector<std::uint32_t> label(planning.cellCount(), kUnlabelled);

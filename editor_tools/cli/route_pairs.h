@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "sgrl/distance_map.h"
 #include "sgrl/grid.h"
 #include "sgrl/result.h"
 
@@ -15,6 +16,13 @@ namespace sgrl::cli {
 /// The free cells of the largest 8-connected component of planning, in row-major order
 /// (ties: the component met first in row-major order).
 std::vector<Cell> largestComponent(const Grid& planning);
+
+/// The cells of component where a disk of radius (world units) at the cell centre clears
+/// every blocked cell of the level: the exact centre distance to the nearest blocked cell
+/// centre is at least radius + half a cell diagonal. In the paper's regime every free
+/// planning cell passes; on fine grids with a small safety distance the alert edge does
+/// not (NavWorld would refuse an agent there).
+std::vector<Cell> cellsThatFit(const std::vector<Cell>& component, const DistanceMap& distances, double radius);
 
 struct RoutePair {
   Vec2 from{};

@@ -94,7 +94,7 @@ Result<CrowdRun> runCrowd(const std::shared_ptr<const NavAsset>& asset, const Cr
   if (!created) return created.error();
   NavWorld& world = *created;
   const Grid& planning = asset->planningGrid();
-  std::vector<Cell> component = largestComponent(planning);
+  std::vector<Cell> component = cellsThatFit(largestComponent(planning), asset->distanceMap(), AgentDef{}.robot.radius);
   const double componentSpan = RoutePairDraws(planning, component, 0.0, 0).span();
   const double minLength = spec.minLength > 0.0 ? spec.minLength : 0.5 * componentSpan;
   RoutePairDraws draws(planning, std::move(component), minLength, spec.seed);
