@@ -5,6 +5,9 @@
 # ctest on the office level that `sgrl bake` makes first.
 add_executable(hello_world hello_world.cpp)
 target_link_libraries(hello_world PRIVATE sgrl::runtime sgrl_warnings)
+# The game loop of docs/tutorial-game-loop.md.
+add_executable(game_loop game_loop.cpp)
+target_link_libraries(game_loop PRIVATE sgrl::runtime sgrl_warnings)
 if(TARGET sgrl AND SGRL_BUILD_TESTS)
   set(office_nav "${CMAKE_CURRENT_BINARY_DIR}/office.nav")
   add_test(NAME samples.bake_office COMMAND sgrl bake "${CMAKE_CURRENT_SOURCE_DIR}/office/office.tmj"
@@ -13,6 +16,8 @@ if(TARGET sgrl AND SGRL_BUILD_TESTS)
   add_test(NAME samples.hello_world COMMAND hello_world "${office_nav}")
   set_tests_properties(samples.hello_world PROPERTIES FIXTURES_REQUIRED office_nav
     PASS_REGULAR_EXPRESSION "arrived after")
+  add_test(NAME samples.game_loop COMMAND game_loop "${office_nav}")
+  set_tests_properties(samples.game_loop PROPERTIES FIXTURES_REQUIRED office_nav)
 endif()
 
 # The building sample, quick (3 routes), when the shared maps are there: in the paper's

@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# The `crowd` sample (issue 10): 1,000 NPCs with crossing goals on the building in the
+# The `crowd` sample (issue 10): 1,000 NPCs with crossing goals (at least 100 cells from
+# their starts) on the building in the
 # paper's regime, sensing each other, stepped together in one NavWorld with staggered
 # decisions; reports arrival, blocked moves and the wall time per 0.1 s step.
 # Usage: samples/crowd/run.sh [build_dir]   (writes build_dir/samples/crowd.{json,png})
 source "$(dirname "${BASH_SOURCE[0]}")/../sample_common.sh"
 bake_building_cells
 agents=${SGRL_SAMPLE_AGENTS:-1000}
-seconds=${SGRL_SAMPLE_SECONDS:-1500}  # an uncongested route of the crowd takes up to about 1,200 s
+seconds=${SGRL_SAMPLE_SECONDS:-1500}  # an uncongested route takes up to about 700 s
 echo "== $agents agents with crossing goals for at most $seconds simulated seconds (staggered decisions)"
-"$sgrl" run "$building_cells" --agents "$agents" --seed 1 --stagger --max-seconds "$seconds" --json \
+"$sgrl" run "$building_cells" --agents "$agents" --seed 1 --stagger --min-length 100 --max-seconds "$seconds" --json \
   --png "$samples_out/crowd.png" >"$samples_out/crowd.json" || true
 python3 - "$samples_out/crowd.json" <<'PY'
 import json, sys

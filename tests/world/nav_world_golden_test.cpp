@@ -33,8 +33,10 @@ GoldenScene goldenScene() {
   NavWorld& world = *made;
   EXPECT_TRUE(world.addObstacle(BoxShape{1.0, 0.6}, {{15.9, 28.0}, 0.6}).ok());
   EXPECT_TRUE(world.addObstacle(BoxShape{1.0, 1.0}, {{36.5, 8.5}, 0.0}, ObstaclePlanning::Repair).ok());
-  const Vec2 routes[][2] = {
-      {{3.5, 3.5}, {46.5, 46.5}}, {{44.5, 24.5}, {5.5, 24.5}}, {{24.5, 5.5}, {24.5, 44.5}}, {{31.5, 32.5}, {44.5, 5.5}}};
+  const Vec2 routes[][2] = {{{3.5, 3.5}, {46.5, 46.5}},
+                            {{44.5, 24.5}, {5.5, 24.5}},
+                            {{24.5, 5.5}, {24.5, 44.5}},
+                            {{31.5, 32.5}, {44.5, 5.5}}};
   std::vector<AgentId> ids;
   for (const auto& route : routes) {
     Result<AgentId> id = world.addAgent(agentAt(route[0].x, route[0].y, 0.25));
@@ -61,7 +63,8 @@ GoldenScene goldenScene() {
 
 TEST(NavWorldGolden, TheSceneHashesToItsGoldenValue) {
   GoldenScene scene = goldenScene();
-  EXPECT_EQ(tools::sha256Hex(scene.bytes), kGoldenSha256) << "the golden scene's trajectories changed; see this file's header";
+  EXPECT_EQ(tools::sha256Hex(scene.bytes), kGoldenSha256)
+      << "the golden scene's trajectories changed; see this file's header";
   // The scene still exercises what the header says it does.
   EXPECT_EQ(scene.events[NavEventKind::GoalReached], 4) << "every agent of the golden scene arrives";
   EXPECT_GT(scene.events[NavEventKind::SubgoalReached], 4);
