@@ -35,9 +35,9 @@ echo "== inspecting the baked level (through the runtime loader, rebuilt and com
   --path 3.5,3.5:46.5,46.5
 
 echo "== driving an NPC across the baked level (NavWorld, SA + OA policies)"
-"$sgrl" run "$out/office.nav" --from 3.5,3.5 --to 46.5,46.5 --trajectory "$out/office_run.csv"
+"$sgrl" run "$out/office.nav" --from 3.5,3.5 --to 46.5,46.5 --trajectory "$out/office_run.csv" --png "$out/office_run.png"
 
 echo "wrote $out/office.png (Figure 3 a-c)"
 echo "      $out/office_{grid,distance,alert}.png and .csv (one layer each)"
 echo "      $out/office.nav (the baked level) and $out/office_nav.png (drawn from it)"
-echo "      $out/office_run.csv (the NPC's trajectory, one pose per 0.1 s)"
+echo "      $out/office_run.csv and office_run.png (the NPC's trajectory, one pose per 0.1 s, and its picture)"
