@@ -258,6 +258,7 @@ int runPairs(const RunOptions& options, const std::shared_ptr<const NavAsset>& a
   }
   progress.finish();
   std::vector<const RouteRun*> pictured;
+  pictured.reserve(runs.size());
   for (const RouteRun& run : runs) pictured.push_back(&run);
   if (Status written = writeOutputs(options, *asset, pictured, csv); !written) return badInput(written.message());
 

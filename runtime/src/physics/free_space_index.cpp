@@ -141,7 +141,9 @@ bool FreeSpaceIndex::surelyFree(Vec2 centre, double radius, std::int64_t ignoreS
   const int y0 = bucketY(centre.y - q), y1 = bucketY(centre.y + q);
   for (int by = y0; by <= y1; ++by)
     for (int bx = x0; bx <= x1; ++bx)
-      for (std::int32_t s = bucketHead_[static_cast<std::size_t>(by * bucketsX_ + bx)]; s >= 0;) {
+      for (std::int32_t s = bucketHead_[static_cast<std::size_t>(by) * static_cast<std::size_t>(bucketsX_) +
+                                        static_cast<std::size_t>(bx)];
+           s >= 0;) {
         const Entry& e = entries_[static_cast<std::size_t>(s)];
         if (s != ignoreSlot) {
           const double dx = e.centre.x - centre.x, dy = e.centre.y - centre.y;
