@@ -119,7 +119,7 @@ TEST(NavAssetPolicies, LoadedPoliciesEqualThePolicyFilesAndActTheSame) {
   EXPECT_EQ(value(loaded->saPolicy(), "samples"), std::to_string(saFile->training->samples));
   EXPECT_EQ(value(loaded->oaPolicy(), "seed"), std::to_string(oaFile->training->seed));
   EXPECT_EQ(value(loaded->oaPolicy(), "samples"), std::to_string(oaFile->training->samples));
-  EXPECT_EQ(value(loaded->saPolicy(), "samples"), "60000");
+  EXPECT_EQ(value(loaded->saPolicy(), "samples"), "240000");  // samples/policies/README.md
   EXPECT_EQ(loaded->saPolicy().training, sa->training);
   EXPECT_EQ(loaded->oaPolicy().training, oa->training);
 }

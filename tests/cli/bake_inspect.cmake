@@ -63,7 +63,7 @@ string(JSON oa_features GET "${inspect_json}" policies oa state_features)
 string(JSON sa_samples GET "${inspect_json}" policies sa training samples)
 if(NOT version EQUAL 1 OR NOT width EQUAL 50 OR NOT height EQUAL 50 OR NOT origin_x EQUAL 0 OR NOT kind STREQUAL "hierarchy"
    OR NOT first_type STREQUAL "GRID" OR first_size LESS 2500 OR NOT sa_mdp STREQUAL "sa" OR NOT oa_features EQUAL 86
-   OR NOT sa_samples EQUAL 60000)
+   OR NOT sa_samples EQUAL 240000)
   message(FATAL_ERROR "inspect --json of the office level:\n${inspect_json}")
 endif()
 # The graph counts equal those of a graph built from the map file by `sgrl path`.

@@ -8,7 +8,7 @@ cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
-set(sa_args train --mdp sa --map random --seed 0 --samples 60000 --quiet)
+set(sa_args train --mdp sa --map random --seed 0 --samples 240000 --quiet)
 set(oa_args train --mdp oa --map random --reward concise --penalty --seed 0 --samples 60000 --quiet)
 foreach(mode default sse2)
   foreach(mdp sa oa)

@@ -18,7 +18,7 @@
 namespace sgrl::test {
 namespace {
 
-constexpr const char* kGoldenSha256 = "19901310315e1b4ee00104aaa94ac7762ff7dc1b9c2e3d790afd629bacafb277";
+constexpr const char* kGoldenSha256 = "e0af4fe1f463f37d35dc706a0c77e9a7604bf5952550f05683132eff5b1327f1";
 
 struct GoldenScene {
   std::string bytes;                   ///< events and moved poses of every frame
