@@ -45,9 +45,10 @@ struct CourseSettings {
   AlertSettings alert;
   RobotSettings robot;
   SensorSettings sensors;
-  /// The paper's Figure 5 rule (no release margin): Tables 6-8 evaluate trained policies
-  /// under the paper's planner. With the library default margin 0.5 the bundled pair's
-  /// row gains (docs/training-study.md) and the penalty-0.2 row loses.
+  /// The paper's Figure 5 rule (no release margin), pinned here whatever the library
+  /// default: Tables 6-8 evaluate trained policies under the paper's planner. With a
+  /// margin of 0.5 the bundled pair's row gains and the penalty-0.2 row loses
+  /// (docs/training-study.md).
   ArbitrationSettings arbitration = paperArbitration();
 
   static ArbitrationSettings paperArbitration() {

@@ -18,7 +18,7 @@
 namespace sgrl::test {
 namespace {
 
-constexpr const char* kGoldenSha256 = "e0af4fe1f463f37d35dc706a0c77e9a7604bf5952550f05683132eff5b1327f1";
+constexpr const char* kGoldenSha256 = "20c8bd726638d55b28a37b7319cae47080d9efd7308f71c7a8c7b54ec5edc437";
 
 struct GoldenScene {
   std::string bytes;                   ///< events and moved poses of every frame

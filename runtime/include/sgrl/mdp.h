@@ -64,12 +64,12 @@ struct ArbitrationSettings {
   /// D_sa: OA takes over when S_min < this; world units, finite, >= 0.
   double safeDistance = 1.5;
   /// Once OA acts, it keeps acting until S_min >= safeDistance + releaseMargin; world
-  /// units, finite, >= 0. 0 is the paper's rule (OA exactly while S_min < D_sa). The
-  /// default 0.5 is a departure (conventions 7.7): with the paper's rule a robot skirting
-  /// an obstacle near D_sa hands over between the policies every decision or two, and each
-  /// hand-over tends to reverse the turn; on the building routes of docs/nav-world-results.md
-  /// the margin cuts the action-switching frequency from 0.093 to 0.076 at the same arrivals.
-  double releaseMargin = 0.5;
+  /// units, finite, >= 0. The default 0 is the paper's rule (OA exactly while S_min < D_sa).
+  /// A margin such as 0.5 damps the hand-overs between the policies near D_sa, which tend
+  /// to reverse the turn: on the building routes of docs/nav-world-results.md it lowers
+  /// the action-switching frequency by about a tenth, but one route in 80 then circled its
+  /// goal (conventions 7.7).
+  double releaseMargin = 0.0;
   /// Move on from an intermediate subgoal within this distance; world units, finite, >= 0.
   double subgoalTolerance = 1.5;
   /// The final goal is reached within this distance; world units, finite, >= 0.
