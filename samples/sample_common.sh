@@ -1,15 +1,7 @@
 # Shared set-up of the sample scripts (sourced): the sgrl binary, the output folder, the
 # shared maps, and a baked paper-regime building that the building, dynamic and crowd
 # samples share (baked once, reused while its inputs are unchanged).
-set -euo pipefail
-build_dir=${1:-build}
-if [[ ! -x "$build_dir/bin/sgrl" ]]; then
-  echo "error: $build_dir/bin/sgrl not found; build first (make build)" >&2
-  exit 2
-fi
-build_dir=$(cd "$build_dir" && pwd)
-cd "$(dirname "${BASH_SOURCE[0]}")/.."   # the repository root
-sgrl="$build_dir/bin/sgrl"
+source "$(dirname "${BASH_SOURCE[0]}")/../tools/sgrl_prelude.sh" "$@"
 maps=${SGRL_MAPS:-../shared/maps}
 building_map="$maps/ros/willow-full-0.05.yaml"
 if [[ ! -f "$building_map" ]]; then

@@ -2,15 +2,7 @@
 # The main job of `make demo`: import the bundled office tilemap, build its
 # distance map and alert areas, and render them as the paper's Figure 3 a-c; then bake
 # the office into a .nav level, inspect it, and render the baked level with a path.
-set -euo pipefail
-build_dir=${1:-build}
-if [[ ! -x "$build_dir/bin/sgrl" ]]; then
-  echo "error: $build_dir/bin/sgrl not found; build first (make build)" >&2
-  exit 2
-fi
-build_dir=$(cd "$build_dir" && pwd)
-cd "$(dirname "${BASH_SOURCE[0]}")/.."   # the repository root: the map path is relative to it
-sgrl="$build_dir/bin/sgrl"
+source "$(dirname "${BASH_SOURCE[0]}")/sgrl_prelude.sh" "$@"
 out="$build_dir/demo"
 map=samples/office/office.tmj
 mkdir -p "$out"
