@@ -64,6 +64,16 @@ Status validateShape(const ObstacleShape& shape) {
   return validatePolygon(std::get<PolygonShape>(shape));
 }
 
+std::vector<Vec2> localVertices(const ObstacleShape& shape) {
+  if (const auto* box = std::get_if<BoxShape>(&shape))
+    return {{-box->halfWidth, -box->halfHeight},
+            {box->halfWidth, -box->halfHeight},
+            {box->halfWidth, box->halfHeight},
+            {-box->halfWidth, box->halfHeight}};
+  if (const auto* polygon = std::get_if<PolygonShape>(&shape)) return polygon->vertices;
+  return {};
+}
+
 void attachShape(b2Body* body, const ObstacleShape& shape, double angle) {
   b2FixtureDef def;
   def.density = 0.0f;
@@ -77,20 +87,15 @@ void attachShape(b2Body* body, const ObstacleShape& shape, double angle) {
                     static_cast<float>(s * vertices[i].x + c * vertices[i].y));
     polygon.Set(points, static_cast<int32>(vertices.size()));  // Box2D orders the hull CCW
   };
-  if (const auto* box = std::get_if<BoxShape>(&shape)) {
-    if (angle == 0.0)
-      polygon.SetAsBox(static_cast<float>(box->halfWidth), static_cast<float>(box->halfHeight));
-    else
-      setPolygon({{-box->halfWidth, -box->halfHeight},
-                  {box->halfWidth, -box->halfHeight},
-                  {box->halfWidth, box->halfHeight},
-                  {-box->halfWidth, box->halfHeight}});
-    def.shape = &polygon;
-  } else if (const auto* disk = std::get_if<CircleShape>(&shape)) {
+  if (const auto* disk = std::get_if<CircleShape>(&shape)) {
     circle.m_radius = static_cast<float>(disk->radius);
     def.shape = &circle;
   } else {
-    setPolygon(std::get<PolygonShape>(shape).vertices);
+    const auto* box = std::get_if<BoxShape>(&shape);
+    if (box != nullptr && angle == 0.0)  // Box2D's own box: the exact fixture of an unturned box
+      polygon.SetAsBox(static_cast<float>(box->halfWidth), static_cast<float>(box->halfHeight));
+    else
+      setPolygon(localVertices(shape));
     def.shape = &polygon;
   }
   body->CreateFixture(&def);

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 
+#include "physics/shape_validation.h"
 #include "sgrl/portable_math.h"
 
 namespace sgrl::detail {
@@ -98,33 +98,20 @@ std::vector<CellRun> scanRows(const Grid& grid, Box bounds, Overlaps&& overlaps)
 
 std::vector<CellRun> coveredCells(const Grid& grid, const ObstacleShape& shape, Placement placement) {
   if (grid.cellCount() == 0) return {};
-  return std::visit(
-      [&](const auto& s) -> std::vector<CellRun> {
-        using T = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<T, CircleShape>) {
-          const Vec2 c = placement.position;
-          return scanRows(grid, {c.x - s.radius, c.y - s.radius, c.x + s.radius, c.y + s.radius},
-                          [&](const Box& square) { return circleOverlapsSquare(c, s.radius, square); });
-        } else {
-          std::vector<Vec2> local;
-          if constexpr (std::is_same_v<T, BoxShape>)
-            local = {{-s.halfWidth, -s.halfHeight},
-                     {s.halfWidth, -s.halfHeight},
-                     {s.halfWidth, s.halfHeight},
-                     {-s.halfWidth, s.halfHeight}};
-          else
-            local = s.vertices;
-          const std::vector<Vec2> polygon = worldVertices(local, placement);
-          Box bounds{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                     -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-          for (const Vec2& v : polygon) {
-            bounds.x0 = std::min(bounds.x0, v.x), bounds.y0 = std::min(bounds.y0, v.y);
-            bounds.x1 = std::max(bounds.x1, v.x), bounds.y1 = std::max(bounds.y1, v.y);
-          }
-          return scanRows(grid, bounds, [&](const Box& square) { return polygonOverlapsSquare(polygon, square); });
-        }
-      },
-      shape);
+  if (const auto* circle = std::get_if<CircleShape>(&shape)) {
+    const Vec2 c = placement.position;
+    const double r = circle->radius;
+    return scanRows(grid, {c.x - r, c.y - r, c.x + r, c.y + r},
+                    [&](const Box& square) { return circleOverlapsSquare(c, r, square); });
+  }
+  const std::vector<Vec2> polygon = worldVertices(physics::localVertices(shape), placement);
+  Box bounds{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+             -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (const Vec2& v : polygon) {
+    bounds.x0 = std::min(bounds.x0, v.x), bounds.y0 = std::min(bounds.y0, v.y);
+    bounds.x1 = std::max(bounds.x1, v.x), bounds.y1 = std::max(bounds.y1, v.y);
+  }
+  return scanRows(grid, bounds, [&](const Box& square) { return polygonOverlapsSquare(polygon, square); });
 }
 
 }  // namespace sgrl::detail
