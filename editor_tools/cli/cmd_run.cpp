@@ -40,6 +40,7 @@ struct RunOptions {
   bool json = false;
   std::string trajectoryPath;
   std::string pngPath;
+  std::string pngView;  ///< "X0,Y0,X1,Y1", or empty for the whole map
   int obstacles = 0;
   std::string obstacleSize = "2,2";
   std::uint64_t seed = 0;
@@ -130,8 +131,10 @@ Status writeOutputs(const RunOptions& options, const NavAsset& asset, const std:
                     const std::string& csv) {
   if (!options.trajectoryPath.empty())
     if (Status written = tools::writeFileAtomically(options.trajectoryPath, csv); !written) return written;
-  if (!options.pngPath.empty()) return writeScenePng(asset, routes, options.pngPath);
-  return Status::success();
+  if (options.pngPath.empty()) return Status::success();
+  std::optional<SceneView> view;
+  if (!options.pngView.empty()) view = parseSceneView(options.pngView);
+  return writeScenePng(asset, routes, options.pngPath, view);
 }
 
 /// Means over routes: arrival, clean routes, switching, length ratio (arrived routes), H-times.
@@ -383,8 +386,14 @@ int run(RunOptions options) {
     return badInput("--replan '" + options.replan + "' is not valid; expected on or off");
   if (!(options.agent.stuckSeconds > 0.0) || !std::isfinite(options.agent.stuckSeconds))
     return badInput("--stuck-seconds is not valid; expected simulated seconds > 0 (default 10)");
+  if (!(options.agent.stuckRadius > 0.0) || !std::isfinite(options.agent.stuckRadius))
+    return badInput("--stuck-radius is not valid; expected world units > 0 (default 1.25)");
   if (!(options.agent.releaseMargin >= 0.0) || !std::isfinite(options.agent.releaseMargin))
     return badInput("--release-margin is not valid; expected world units >= 0 (0: the paper's Figure 5 rule)");
+  if (!options.pngView.empty() && !parseSceneView(options.pngView))
+    return badInput("--png-view '" + options.pngView +
+                    "' is not valid; expected the world rectangle X0,Y0,X1,Y1 with X0 < X1 and Y0 < Y1, such as "
+                    "420,600,540,670");
   options.agent.replan = options.replan == "on";
   if (options.obstacles < 0)
     return badInput("--obstacles " + std::to_string(options.obstacles) + " is not valid; expected a count >= 0");
@@ -445,9 +454,18 @@ const CommandRegistration registration{
                      "as in the paper")
           ->capture_default_str();
       sub.add_option("--stuck-seconds", options->agent.stuckSeconds,
-                     "Seconds without getting 0.1 closer to the current subgoal after which an agent is stuck "
-                     "(re-plans once with --replan on, else stops)")
+                     "Seconds without progress (getting 0.1 closer to the current subgoal, or leaving the "
+                     "--stuck-radius of the place of the last progress) after which an agent is stuck (re-plans "
+                     "once with --replan on, else stops)")
           ->capture_default_str();
+      sub.add_option("--stuck-radius", options->agent.stuckRadius,
+                     "World units an agent must get away from the place of its last progress for that to count "
+                     "as progress (AgentDef::stuckRadius)")
+          ->capture_default_str();
+      sub.add_flag("--skip-visible-subgoals", options->agent.skipVisibleSubgoals,
+                   "Before each decision an agent passes its subgoal while the next one is in sight on the "
+                   "planning grid (AgentDef::skipVisibleSubgoals): corners shared by a crowd's plans do not "
+                   "queue; off is the paper's rule");
       sub.add_option("--release-margin", options->agent.releaseMargin,
                      "OA, once acting, keeps acting until the nearest reading is D_sa + this (world units); 0 is "
                      "the paper's Figure 5 rule")
@@ -486,6 +504,9 @@ const CommandRegistration registration{
       sub.add_option("--png", options->pngPath,
                      "Write the Figure 6/7 picture: map, alert areas, boxes, SSG paths (blue), trajectories (black), "
                      "goals (red rings); every route of --pairs or --agents in one picture");
+      sub.add_option("--png-view", options->pngView,
+                     "The world rectangle X0,Y0,X1,Y1 the --png picture shows (default the whole map), drawn "
+                     "about 1400 pixels across: a close-up of a detour round a box");
       sub.footer(
           "Exit status: 0 when every agent arrives, 1 when one does not (stuck, or out of time), 2 on bad input.\n"
           "Examples: sgrl run office.nav --from 3.5,3.5 --to 46.5,46.5 --obstacles 3 --seed 1 --png run.png\n"

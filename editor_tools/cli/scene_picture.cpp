@@ -1,5 +1,10 @@
 #include "scene_picture.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "point_text.h"
+
 #include "render/canvas.h"
 #include "render/figure.h"
 #include "render/layers.h"
@@ -7,10 +12,33 @@
 
 namespace sgrl::cli {
 
-Status writeScenePng(const NavAsset& asset, const std::vector<const RouteRun*>& routes, const std::string& path) {
+std::optional<SceneView> parseSceneView(const std::string& text) {
+  const auto second = text.find(',', text.find(',') + 1);
+  if (second == std::string::npos) return std::nullopt;
+  const std::optional<Vec2> min = parsePoint(text.substr(0, second));
+  const std::optional<Vec2> max = parsePoint(text.substr(second + 1));
+  if (!min || !max || !(min->x < max->x) || !(min->y < max->y)) return std::nullopt;
+  if (!std::isfinite(max->x - min->x) || !std::isfinite(max->y - min->y)) return std::nullopt;
+  return SceneView{*min, *max};
+}
+
+namespace {
+
+tools::Canvas sceneCanvas(const Grid& grid, const std::optional<SceneView>& view) {
+  if (!view) {
+    const double pixelsPerCell = tools::autoPixelsPerCell(grid.width(), grid.height(), 1, tools::PanelArrangement::Row);
+    return tools::Canvas::forGrid(grid, pixelsPerCell);
+  }
+  const double longSide = std::max(view->max.x - view->min.x, view->max.y - view->min.y);
+  return tools::Canvas(view->min, view->max, tools::kTargetFigurePixels / longSide);
+}
+
+}  // namespace
+
+Status writeScenePng(const NavAsset& asset, const std::vector<const RouteRun*>& routes, const std::string& path,
+                     const std::optional<SceneView>& view) {
   const Grid& grid = asset.grid();
-  const double pixelsPerCell = tools::autoPixelsPerCell(grid.width(), grid.height(), 1, tools::PanelArrangement::Row);
-  tools::Canvas canvas = tools::Canvas::forGrid(grid, pixelsPerCell);
+  tools::Canvas canvas = sceneCanvas(grid, view);
   tools::drawAlertLayer(canvas, grid, asset.planningGrid());
   std::vector<tools::PlacedObstacle> obstacles;
   for (const RouteRun* route : routes)

@@ -33,6 +33,8 @@ AgentDef agentDef(const AgentOptions& options, Vec2 from) {
   def.replanWhenStuck = options.replan;
   def.arbitration.releaseMargin = options.releaseMargin;
   def.stuckSeconds = options.stuckSeconds;
+  def.stuckRadius = options.stuckRadius;
+  def.skipVisibleSubgoals = options.skipVisibleSubgoals;
   return def;
 }
 

@@ -35,6 +35,8 @@ struct AgentOptions {
   /// ArbitrationSettings::releaseMargin, world units (0: the paper's Figure 5 rule).
   double releaseMargin = ArbitrationSettings{}.releaseMargin;
   double stuckSeconds = AgentDef{}.stuckSeconds;  ///< AgentDef::stuckSeconds
+  double stuckRadius = AgentDef{}.stuckRadius;    ///< AgentDef::stuckRadius
+  bool skipVisibleSubgoals = false;               ///< AgentDef::skipVisibleSubgoals
 };
 
 struct RouteSpec {

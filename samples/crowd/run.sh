@@ -8,14 +8,22 @@ source "$(dirname "${BASH_SOURCE[0]}")/../sample_common.sh"
 bake_building_cells
 agents=${SGRL_SAMPLE_AGENTS:-1000}
 seconds=${SGRL_SAMPLE_SECONDS:-1500}  # an uncongested route takes up to about 700 s
-echo "== $agents agents with crossing goals for at most $seconds simulated seconds (staggered decisions)"
-"$sgrl" run "$building_cells" --agents "$agents" --seed 1 --stagger --min-length 100 --max-seconds "$seconds" --json \
-  --png "$samples_out/crowd.png" >"$samples_out/crowd.json" || true
-python3 - "$samples_out/crowd.json" <<'PY'
-import json, sys
+# Twice: with the paper's subgoal rule (each subgoal passed within 1.5), and with
+# --skip-visible-subgoals (AgentDef::skipVisibleSubgoals), which lets an agent pass a
+# subgoal once the next is in sight, so that a crowd does not queue at shared corners.
+for mode in paper skip; do
+  flags=()
+  [[ $mode == skip ]] && flags=(--skip-visible-subgoals)
+  echo "== $agents agents with crossing goals for at most $seconds simulated seconds (staggered decisions, $mode)"
+  "$sgrl" run "$building_cells" --agents "$agents" --seed 1 --stagger --min-length 100 --max-seconds "$seconds" \
+    "${flags[@]}" --json --png "$samples_out/crowd_$mode.png" >"$samples_out/crowd_$mode.json" || true
+  python3 - "$samples_out/crowd_$mode.json" <<'PY'
+import collections, json, sys
 r = json.load(open(sys.argv[1]))
-keys = [k for k in r if not isinstance(r[k], (list, dict))]
-for k in keys:
-    print(f"   {k}: {r[k]}")
+for k in r:
+    if not isinstance(r[k], (list, dict)):
+        print(f"   {k}: {r[k]}")
+print("   final status:", dict(collections.Counter(a["status"] for a in r["per_agent"])))
 PY
-echo "wrote $samples_out/crowd.json and crowd.png"
+done
+echo "wrote $samples_out/crowd_{paper,skip}.{json,png}"

@@ -62,6 +62,15 @@ check(obstacles "${WORK_DIR}/boxes_many.json" "${WORK_DIR}/grid.csv" 12)
 run_json("${WORK_DIR}/picture.json" "${NAV}" ${ROUTE} --obstacles 3 --seed 1 --png "${WORK_DIR}/run.png"
   --trajectory "${WORK_DIR}/picture.csv")
 check(png "${WORK_DIR}/run.png" "${WORK_DIR}/picture.json" "${WORK_DIR}/picture.csv" "${WORK_DIR}/planning.csv" 50)
+# A close-up (--png-view): the first box, 12 x 8 world units round it.
+execute_process(COMMAND "${PYTHON}" "${CHECK}" view_round_box "${WORK_DIR}/picture.json" OUTPUT_VARIABLE view
+  OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE view_ok)
+if(NOT view_ok EQUAL 0)
+  message(FATAL_ERROR "no box in ${WORK_DIR}/picture.json to view")
+endif()
+run_json("${WORK_DIR}/view.json" "${NAV}" ${ROUTE} --obstacles 3 --seed 1 --png "${WORK_DIR}/view.png"
+  --png-view ${view})
+check(png_view "${WORK_DIR}/view.png" "${WORK_DIR}/view.json" "${view}")
 
 # Pairs: plannable cell centres of the largest region, at least --min-length apart, SSG
 # length equal to grid A*'s; the summary's means are the rows' means.

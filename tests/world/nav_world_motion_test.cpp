@@ -447,8 +447,8 @@ CrowdStats runCrowd(const std::vector<PlacedObstacle>& obstacles, bool useObstac
       const bool listed = std::find(moved.begin(), moved.end(), ids[i]) != moved.end();
       EXPECT_EQ(listed, poseChanged) << "agent " << i << " at step " << k;
       EXPECT_EQ(after[i].blockedMoves, blockedCount[i]) << "agent " << i;
-      // Every action moves (no action turns on the spot): a moving agent moved, was
-      // refused, or has just arrived or given up (Stuck).
+      // Every action moves, and so does the recovery turn on the spot: a moving agent
+      // moved, was refused, or has just arrived or given up (Stuck).
       if (before[i].status == AgentStatus::Moving && !poseChanged && !blocked[i]) {
         EXPECT_TRUE(after[i].status == AgentStatus::Arrived || after[i].status == AgentStatus::Stuck)
             << "agent " << i << " stood still at step " << k << ", " << agentStatusName(after[i].status);

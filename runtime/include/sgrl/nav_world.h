@@ -151,14 +151,31 @@ struct AgentDef {
   ArbitrationSettings arbitration{};
   /// False: the SA policy alone drives the agent (the paper's "SA only" baseline).
   bool useObstacleAvoidance = true;
-  /// Seconds without progress towards the current subgoal after which the agent counts
-  /// as stuck; finite, > 0. Progress: getting at least kProgressDistance closer to the
-  /// subgoal than it has been since it started on it.
+  /// Seconds without progress after which the agent counts as stuck; finite, > 0.
+  /// Progress is either of: getting at least kProgressDistance closer to the current
+  /// subgoal than it has been since it started on it, or getting more than stuckRadius
+  /// away from where it was at its last progress. The second lets an agent that drives
+  /// round an unplanned obstacle (moving, but not closer for a while) go on.
   double stuckSeconds = 10.0;
+  /// World units; finite, > 0. An agent that stays within this distance of one place
+  /// for stuckSeconds without getting closer is stuck: pushing at a wall, jammed, or
+  /// circling (the default 1.25 exceeds the 1.0 diameter of the circle the default robot
+  /// drives when it turns at full speed, so endless circles count as stuck).
+  double stuckRadius = 1.25;
   /// When stuck: plan again from where the agent is, once (a Replanned event); stuck
   /// again without reaching a subgoal meanwhile: status Stuck and a Stuck event. False:
-  /// stuck at once, as in the paper, which never re-plans.
+  /// stuck at once, as in the paper, which never re-plans. An agent jammed when it
+  /// re-plans (its last move was refused; every action drives forward, so none may be
+  /// free) first turns on the spot, tracks at 0.5 rad/s in opposite directions, until
+  /// it faces its current subgoal (AgentState::turningInPlace), then decides again.
   bool replanWhenStuck = true;
+  /// Before each decision, pass the current subgoal while the one after it can be seen
+  /// from the agent: the straight segment to it crosses only free cells of the planning
+  /// grid (NavWorld::planningGrid(), whose free cells keep the agent's clearance), each
+  /// pass a SubgoalReached event. Agents then cut the corners where a crowd on shared
+  /// plans would queue for the same subgoal. Default off: the paper's Figure 5, where
+  /// each subgoal is passed within its tolerance.
+  bool skipVisibleSubgoals = false;
   /// Handed back in every event of this agent.
   std::uint64_t userData = 0;
 
@@ -171,7 +188,7 @@ enum class AgentStatus : std::uint8_t {
   Moving,       ///< following its plan
   Arrived,      ///< within the final tolerance of its goal
   Unreachable,  ///< setGoal found no path (start or goal blocked beyond the snap radius, or not connected)
-  Stuck,        ///< no progress for AgentDef::stuckSeconds, after the one re-plan (if allowed); stopped
+  Stuck,        ///< no progress for AgentDef::stuckSeconds (see there), after the one re-plan (if allowed); stopped
 };
 
 /// "idle", "moving", "arrived", "unreachable", "stuck".
@@ -203,6 +220,7 @@ struct AgentState {
   std::size_t actionChanges = 0;   ///< decisions whose action differed from the one before
   std::size_t blockedMoves = 0;    ///< fixed steps refused since the goal was set
   std::size_t replans = 0;         ///< plans made again because the agent was stuck, since setGoal
+  bool turningInPlace = false;     ///< recovering from a jam (AgentDef::replanWhenStuck): no action held
   std::uint64_t userData = 0;
 };
 

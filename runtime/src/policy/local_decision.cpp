@@ -1,5 +1,6 @@
 #include "policy/local_decision.h"
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -31,6 +32,26 @@ Status checkDecisionParts(const DecisionParts& parts, const char* who) {
   return {};
 }
 
+namespace {
+
+/// The policy's greedy action, or the best action not refused (lowest index on ties).
+Action chooseAction(const Policy& policy, Span<const double> raw, const PreviousDecision& previous) {
+  constexpr std::uint8_t kAllRefused = (1u << kActionCount) - 1;
+  if (previous.refusedActions == 0 || previous.refusedActions == kAllRefused)
+    return policy.greedyAction(raw, previous.action).value();
+  std::array<double, kActionCount> q{};
+  (void)policy.qValues(raw, previous.action, q);  // checked parts: cannot fail
+  std::optional<Action> best;
+  for (Action a : kAllActions) {
+    if (previous.refusedActions & actionBit(a)) continue;
+    if (!best || q[static_cast<std::size_t>(actionIndex(a))] > q[static_cast<std::size_t>(actionIndex(*best))])
+      best = a;
+  }
+  return *best;
+}
+
+}  // namespace
+
 LocalDecision decide(const PhysicsScene& scene, const DecisionParts& parts, const RobotPose& pose, const Vec2* subgoal,
                      std::size_t subgoalIndex, const PreviousDecision& previous, BodyId self) {
   LocalDecision d;
@@ -43,12 +64,12 @@ LocalDecision decide(const PhysicsScene& scene, const DecisionParts& parts, cons
   const MdpKind acting = previous.action ? previous.mdp : MdpKind::SubgoalApproaching;
   d.mdp = parts.oa != nullptr ? chooseMdp(d.readings, parts.arbitration, acting) : MdpKind::SubgoalApproaching;
   // checkDecisionParts matched each policy to its MDP, whose state has exactly these
-  // inputs, so greedyAction cannot fail here.
+  // inputs, so the policy's queries cannot fail here.
   if (d.mdp == MdpKind::ObstacleAvoiding) {
-    d.action = parts.oa->greedyAction(d.readings, previous.action).value();
+    d.action = chooseAction(*parts.oa, d.readings, previous);
   } else {
     const double state[] = {d.subgoalDistance, d.subgoalAngle};
-    d.action = parts.sa->greedyAction(state, previous.action).value();
+    d.action = chooseAction(*parts.sa, state, previous);
   }
   return d;
 }

@@ -2,6 +2,7 @@
 // Not API: one decision of the Figure 5 planner (conventions 7.7), shared by LocalPlanner
 // and NavWorld's agents so that the arbitration exists once.
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 
 #include "sgrl/local_planner.h"
@@ -24,7 +25,15 @@ Status checkDecisionParts(const DecisionParts& parts, const char* who);
 struct PreviousDecision {
   std::optional<Action> action;
   MdpKind mdp = MdpKind::SubgoalApproaching;
+  /// Bit actionIndex(a) set: the move of action a from this very pose was refused as
+  /// overlapping (NavWorld's blocked moves). The policy then chooses the best of the
+  /// other actions, since choosing from the same state again would repeat the refused
+  /// one for ever; with all of them refused, its greedy action.
+  std::uint8_t refusedActions = 0;
 };
+
+/// Bit of one action in PreviousDecision::refusedActions.
+constexpr std::uint8_t actionBit(Action action) { return static_cast<std::uint8_t>(1u << actionIndex(action)); }
 
 /// Reads the sensors at pose and lets SA or OA choose (parts checked). subgoal: the one
 /// being approached (null once none is left: SA then sees distance and angle 0).

@@ -14,6 +14,7 @@
 #include "sgrl/sensors.h"
 #include "world/decision_workers.h"
 #include "world/planning_overlay.h"
+#include "world/segment_clearance.h"
 #include "world/shape_cells.h"
 
 namespace sgrl {
@@ -38,13 +39,21 @@ struct AgentSlot {
   std::size_t subgoalIndex = 0;
   int stepsPerDecision = 5;
   int stepsUntilDecision = 0;  ///< 0: decide at the next fixed step
+  /// Actions whose move from the current pose was refused (detail::actionBit); cleared
+  /// when the agent moves.
+  std::uint8_t refusedActions = 0;
+  /// Recovering from a jam: turning on the spot towards the current subgoal of the plan
+  /// just made again, instead of deciding (see AgentDef::replanWhenStuck).
+  bool turningInPlace = false;
   std::size_t decisions = 0;
   std::size_t actionChanges = 0;
   std::size_t blockedMoves = 0;
   std::int64_t movedInCall = -1;  ///< the step() call in which the pose last changed
-  // Stuck detection (AgentDef::stuckSeconds): the closest approach to the current subgoal.
+  // Stuck detection (AgentDef::stuckSeconds): the closest approach to the current
+  // subgoal, and where the agent was at its last progress.
   std::size_t progressSubgoal = 0;
   double closestApproach = std::numeric_limits<double>::infinity();
+  Vec2 progressPlace{};
   double secondsWithoutProgress = 0.0;
   bool replannedSinceProgress = false;
   std::size_t replans = 0;
@@ -190,6 +199,12 @@ double remainingDistance(const AgentSlot& agent) {
   return total;
 }
 
+/// The planning grid plans are made on now: with the Repair obstacles once there were any.
+const Grid& currentPlanningGrid(const NavWorldState& w) {
+  const Grid* repaired = w.planning.planningGrid();
+  return repaired ? *repaired : w.asset->planningGrid();
+}
+
 /// Forgets the events still queued for the next step about agent (it was removed, or
 /// got a new goal, so they no longer describe it).
 void dropQueuedEvents(NavWorldState& w, AgentId id) {
@@ -208,6 +223,9 @@ Result<int> stepsPerDecision(const AgentDef& def, const NavWorldDef& world) {
   if (!(std::isfinite(def.stuckSeconds) && def.stuckSeconds > 0.0))
     return Error{"NavWorld::addAgent: AgentDef.stuckSeconds is " + number(def.stuckSeconds) +
                  "; expected seconds > 0 (default 10)"};
+  if (!(std::isfinite(def.stuckRadius) && def.stuckRadius > 0.0))
+    return Error{"NavWorld::addAgent: AgentDef.stuckRadius is " + number(def.stuckRadius) +
+                 "; expected world units > 0 (default 1.25)"};
   const double ratio = def.robot.decisionInterval / world.fixedStepSeconds;
   const double steps = std::round(ratio);
   if (steps < 1.0 || std::abs(ratio - steps) > 1e-9 * steps)
@@ -360,8 +378,10 @@ GoalPlan plan(NavWorldState& w, AgentSlot& agent, AgentId id, Vec2 goal, std::ve
   agent.subgoalIndex = 0;
   agent.action.reset();
   agent.stepsUntilDecision = 0;
+  agent.turningInPlace = false;
   agent.progressSubgoal = 0;
   agent.closestApproach = std::numeric_limits<double>::infinity();
+  agent.progressPlace = {agent.pose.x, agent.pose.y};
   agent.secondsWithoutProgress = 0.0;
   if (!w.path.found()) {
     agent.status = AgentStatus::Unreachable;
@@ -432,6 +452,7 @@ Result<AgentStatus> NavWorld::teleport(AgentId id, RobotPose pose) {
     return Error{"NavWorld::teleport: " + s.message(), ErrorCode::Internal};
   agent->pose = pose;
   agent->previousPose = pose;
+  agent->refusedActions = 0;
   if (agent->hasGoal) return plan(w, *agent, id, agent->requestedGoal, w.pendingEvents).status;
   return agent->status;
 }
@@ -454,6 +475,7 @@ Result<AgentState> NavWorld::agent(AgentId id) const {
   s.actionChanges = agent->actionChanges;
   s.blockedMoves = agent->blockedMoves;
   s.replans = agent->replans;
+  s.turningInPlace = agent->turningInPlace;
   s.userData = agent->def.userData;
   return s;
 }
@@ -543,30 +565,65 @@ Status NavWorld::removeObstacle(ObstacleId id) {
 
 bool NavWorld::isValid(ObstacleId id) const { return liveSlot(state_->obstacles, state_->tag, id) != nullptr; }
 std::size_t NavWorld::obstacleCount() const { return state_->obstacleCount; }
-const Grid& NavWorld::planningGrid() const {
-  const Grid* repaired = state_->planning.planningGrid();
-  return repaired ? *repaired : state_->asset->planningGrid();
-}
+const Grid& NavWorld::planningGrid() const { return currentPlanningGrid(*state_); }
 
 // --- stepping --------------------------------------------------------------------------
 
 namespace {
 
-/// Stuck detection after the agent's fixed step: progress is a new closest approach to
-/// the current subgoal by kProgressDistance, or a new subgoal.
+/// An agent this close to facing its subgoal needs no turn on the spot.
+constexpr double kFacingRadians = 1e-9;
+
+/// Radians from the agent's heading to its current subgoal, positive to the left.
+double angleToSubgoal(const AgentSlot& agent) {
+  const Vec2 subgoal = agent.subgoals[agent.subgoalIndex];
+  return signedAngleTo(agent.pose.theta, subgoal.x - agent.pose.x, subgoal.y - agent.pose.y);
+}
+
+/// One fixed step of the recovery turn: the tracks at full speed in opposite directions
+/// (the disk stays where it is, so nothing can be overlapped), stopping when the agent
+/// faces its current subgoal; it then decides at once.
+void turnInPlace(AgentSlot& agent, double dt) {
+  constexpr double kTrackSpeed = 0.5;  // rad/s, the speed of the actions' turning track
+  const double angle = angleToSubgoal(agent);
+  const WheelSpeeds spin =
+      angle > 0.0 ? WheelSpeeds{kTrackSpeed, -kTrackSpeed} : WheelSpeeds{-kTrackSpeed, kTrackSpeed};
+  const double rate = std::abs(twist(spin, agent.def.robot).angular);
+  // A relative margin, so that rounding never leaves a last turn too small to change
+  // the heading's bits.
+  const bool lastStep = std::abs(angle) <= rate * dt * (1.0 + 1e-9);
+  agent.pose = stepPose(agent.pose, spin, lastStep ? std::abs(angle) / rate : dt, agent.def.robot);
+  if (lastStep) {
+    agent.turningInPlace = false;
+    agent.refusedActions = 0;
+    agent.stepsUntilDecision = 0;
+  }
+}
+
+/// Stuck detection after the agent's fixed step: progress is a new subgoal, a new
+/// closest approach to the current one by kProgressDistance, or getting more than
+/// stuckRadius from where the last progress was.
 void checkProgress(NavWorldState& w, AgentSlot& agent, AgentId id) {
   if (agent.status != AgentStatus::Moving) return;
   const double distance = distanceBetween(agent.pose, agent.subgoals[agent.subgoalIndex]);
+  const auto progressed = [&] {
+    agent.progressPlace = {agent.pose.x, agent.pose.y};
+    agent.secondsWithoutProgress = 0.0;
+  };
   if (agent.subgoalIndex != agent.progressSubgoal) {
     agent.progressSubgoal = agent.subgoalIndex;
     agent.replannedSinceProgress = false;
     agent.closestApproach = distance;
-    agent.secondsWithoutProgress = 0.0;
+    progressed();
     return;
   }
   if (distance <= agent.closestApproach - AgentDef::kProgressDistance) {
     agent.closestApproach = distance;
-    agent.secondsWithoutProgress = 0.0;
+    progressed();
+    return;
+  }
+  if (distanceBetween(agent.pose, agent.progressPlace) > agent.def.stuckRadius) {
+    progressed();
     return;
   }
   agent.secondsWithoutProgress += w.def.fixedStepSeconds;
@@ -576,6 +633,10 @@ void checkProgress(NavWorldState& w, AgentSlot& agent, AgentId id) {
     ++agent.replans;
     w.events.push_back(eventOf(NavEventKind::Replanned, agent, id));
     plan(w, agent, id, agent.requestedGoal, w.events);
+    // Every action drives forward: a jammed agent may have none free, and one circling
+    // its subgoal has it inside its turning circle. So it first turns on the spot to face
+    // the new plan, as a tracked robot can.
+    agent.turningInPlace = agent.status == AgentStatus::Moving && std::abs(angleToSubgoal(agent)) > kFacingRadians;
     return;
   }
   agent.status = AgentStatus::Stuck;
@@ -597,10 +658,11 @@ int stepsToNextDecision(const NavWorldState& w, const AgentSlot& agent, std::siz
 /// (so that any number of slots may decide at once on different threads).
 void decideIfDue(NavWorldState& w, std::size_t index) {
   AgentSlot& agent = w.agents[index];
-  if (!agent.alive || agent.status != AgentStatus::Moving || agent.stepsUntilDecision != 0) return;
+  if (!agent.alive || agent.status != AgentStatus::Moving || agent.turningInPlace || agent.stepsUntilDecision != 0)
+    return;
   const Vec2* subgoal = &agent.subgoals[agent.subgoalIndex];
   const LocalDecision d = detail::decide(w.scene, agent.parts, agent.pose, subgoal, agent.subgoalIndex,
-                                         {agent.action, agent.mdp}, agent.body);
+                                         {agent.action, agent.mdp, agent.refusedActions}, agent.body);
   if (agent.action && *agent.action != d.action) ++agent.actionChanges;
   agent.action = d.action;
   agent.mdp = d.mdp;
@@ -629,9 +691,26 @@ void decideChunks(void* context) {
   }
 }
 
+/// AgentDef::skipVisibleSubgoals, before a decision: passes the current subgoal while
+/// the one after it is in sight on the planning grid.
+void skipVisibleSubgoals(NavWorldState& w, AgentSlot& agent, AgentId id) {
+  const Grid& planning = currentPlanningGrid(w);
+  while (agent.subgoalIndex + 1 < agent.subgoals.size() &&
+         detail::segmentClear(planning, {agent.pose.x, agent.pose.y}, agent.subgoals[agent.subgoalIndex + 1])) {
+    w.events.push_back(eventOf(NavEventKind::SubgoalReached, agent, id));
+    ++agent.subgoalIndex;
+  }
+}
+
 /// One fixed step: decisions first (on a scene nothing writes), then every moving agent
 /// in slot order holds its action for one step, unless that would overlap something.
 void runFixedStep(NavWorldState& w) {
+  for (std::uint32_t i = 0; i < w.agents.size(); ++i) {
+    AgentSlot& agent = w.agents[i];
+    if (agent.alive && agent.def.skipVisibleSubgoals && agent.status == AgentStatus::Moving && !agent.turningInPlace &&
+        agent.stepsUntilDecision == 0)
+      skipVisibleSubgoals(w, agent, {i + 1, agent.generation, w.tag});
+  }
   if (w.workers && w.agents.size() > kSlotsPerChunk) {
     DecisionRound round{&w};
     w.workers->run(decideChunks, &round);
@@ -644,6 +723,12 @@ void runFixedStep(NavWorldState& w) {
     if (!agent.alive || agent.status != AgentStatus::Moving) continue;
     const AgentId id{i + 1, agent.generation, w.tag};
     agent.previousPose = agent.pose;
+    if (agent.turningInPlace) {
+      turnInPlace(agent, dt);
+      agent.movedInCall = w.stepCalls;
+      checkProgress(w, agent, id);
+      continue;
+    }
     const RobotPose next = stepPose(agent.pose, *agent.action, dt, agent.def.robot);
     --agent.stepsUntilDecision;
     if (const std::optional<DiskContact> contact =
@@ -652,12 +737,14 @@ void runFixedStep(NavWorldState& w) {
       event.blockedBy = contact->kind;
       w.events.push_back(event);
       ++agent.blockedMoves;
+      agent.refusedActions |= detail::actionBit(*agent.action);
       agent.stepsUntilDecision = 0;  // decide again from the last free pose
       checkProgress(w, agent, id);
       continue;
     }
     (void)w.scene.move(agent.body, {{next.x, next.y}, 0.0});  // a live body: cannot fail
     agent.pose = next;
+    agent.refusedActions = 0;
     agent.movedInCall = w.stepCalls;
     passReachedSubgoals(agent, id, w.events);
     checkProgress(w, agent, id);

@@ -212,6 +212,25 @@ def check_png(png_path, report_path, trajectory_path, planning_path, map_cells):
         assert any(grey), ("box not drawn grey", box)
 
 
+def check_view_round_box(report_path):
+    """Prints the rectangle 12 x 8 round the report's first box, for --png-view."""
+    c = json.load(open(report_path))["obstacles"][0]["centre"]
+    print(f"{c[0] - 6!r},{c[1] - 4!r},{c[0] + 6!r},{c[1] + 4!r}")
+
+
+def check_png_view(png_path, report_path, view_text):
+    """--png-view: the rectangle at 1400 px on its long side, the first box grey at its place."""
+    width, height, rows = read_png(png_path)
+    x0, y0, x1, y1 = map(float, view_text.split(","))
+    scale = 1400 / max(x1 - x0, y1 - y0)
+    assert (width, height) == (math.ceil((x1 - x0) * scale), math.ceil((y1 - y0) * scale)), (width, height)
+    box = json.load(open(report_path))["obstacles"][0]
+    c, h = box["centre"], (box["size"][0] / 4, box["size"][1] / 4)
+    spots = [(c[0] + sx * h[0], c[1] + sy * h[1]) for sx in (-1, 1) for sy in (-1, 1)]
+    grey = [rows[int((y1 - y) * scale)][int((x - x0) * scale)][:3] == (120, 120, 120) for x, y in spots]
+    assert sum(grey) >= 2, ("box not drawn grey in the view", box, grey)
+
+
 def check_crowd(report_path, trajectory_path, agents):
     report = json.load(open(report_path))
     n = int(agents)
