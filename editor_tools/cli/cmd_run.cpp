@@ -357,6 +357,7 @@ int runAgents(const RunOptions& options, const std::shared_ptr<const NavAsset>& 
     rows.push_back({{"from", pointJson(run.planPoints.front())},
                     {"to", pointJson(run.plan.goal)},
                     {"status", agentStatusName(run.final.status)},
+                    {"end", pointJson({run.final.pose.x, run.final.pose.y})},
                     {"collisions", run.final.blockedMoves},
                     {"action_switching_frequency", run.switchingFrequency()},
                     {"trajectory_length", run.trajectoryLength},
@@ -386,6 +387,8 @@ int run(RunOptions options) {
     return badInput("--replan '" + options.replan + "' is not valid; expected on or off");
   if (!(options.agent.stuckSeconds > 0.0) || !std::isfinite(options.agent.stuckSeconds))
     return badInput("--stuck-seconds is not valid; expected simulated seconds > 0 (default 10)");
+  if (!std::isfinite(options.agent.laneOffset))
+    return badInput("--lane-offset is not valid; expected finite world units (0: the paper's path)");
   if (!(options.agent.stuckRadius > 0.0) || !std::isfinite(options.agent.stuckRadius))
     return badInput("--stuck-radius is not valid; expected world units > 0 (default 1.25)");
   if (!(options.agent.releaseMargin >= 0.0) || !std::isfinite(options.agent.releaseMargin))
@@ -462,10 +465,11 @@ const CommandRegistration registration{
                      "World units an agent must get away from the place of its last progress for that to count "
                      "as progress (AgentDef::stuckRadius)")
           ->capture_default_str();
-      sub.add_flag("--skip-visible-subgoals", options->agent.skipVisibleSubgoals,
-                   "Before each decision an agent passes its subgoal while the next one is in sight on the "
-                   "planning grid (AgentDef::skipVisibleSubgoals): corners shared by a crowd's plans do not "
-                   "queue; off is the paper's rule");
+      sub.add_option("--lane-offset", options->agent.laneOffset,
+                     "World units each intermediate subgoal is moved to the right of the direction of travel, "
+                     "where the planning grid stays free (AgentDef::laneOffset; negative: left): crossing crowds "
+                     "keep to lanes; 0 is the paper's path")
+          ->capture_default_str();
       sub.add_option("--release-margin", options->agent.releaseMargin,
                      "OA, once acting, keeps acting until the nearest reading is D_sa + this (world units); 0 is "
                      "the paper's Figure 5 rule")

@@ -34,7 +34,7 @@ AgentDef agentDef(const AgentOptions& options, Vec2 from) {
   def.arbitration.releaseMargin = options.releaseMargin;
   def.stuckSeconds = options.stuckSeconds;
   def.stuckRadius = options.stuckRadius;
-  def.skipVisibleSubgoals = options.skipVisibleSubgoals;
+  def.laneOffset = options.laneOffset;
   return def;
 }
 

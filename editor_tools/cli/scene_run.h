@@ -36,7 +36,7 @@ struct AgentOptions {
   double releaseMargin = ArbitrationSettings{}.releaseMargin;
   double stuckSeconds = AgentDef{}.stuckSeconds;  ///< AgentDef::stuckSeconds
   double stuckRadius = AgentDef{}.stuckRadius;    ///< AgentDef::stuckRadius
-  bool skipVisibleSubgoals = false;               ///< AgentDef::skipVisibleSubgoals
+  double laneOffset = AgentDef{}.laneOffset;      ///< AgentDef::laneOffset
 };
 
 struct RouteSpec {

@@ -7,13 +7,14 @@
 source "$(dirname "${BASH_SOURCE[0]}")/../sample_common.sh"
 bake_building_cells
 agents=${SGRL_SAMPLE_AGENTS:-1000}
-seconds=${SGRL_SAMPLE_SECONDS:-1500}  # an uncongested route takes up to about 700 s
-# Twice: with the paper's subgoal rule (each subgoal passed within 1.5), and with
-# --skip-visible-subgoals (AgentDef::skipVisibleSubgoals), which lets an agent pass a
-# subgoal once the next is in sight, so that a crowd does not queue at shared corners.
-for mode in paper skip; do
+seconds=${SGRL_SAMPLE_SECONDS:-3000}  # an uncongested route takes up to about 700 s; a jam slows many
+# Twice: on the plans' own subgoals (the paper), and with --lane-offset 3
+# (AgentDef::laneOffset), which moves each intermediate subgoal 3 units to the right of
+# the direction of travel where the planning grid stays free, so that crossing flows keep
+# to separate lanes instead of meeting head-on on the one shortest line.
+for mode in paper lanes; do
   flags=()
-  [[ $mode == skip ]] && flags=(--skip-visible-subgoals)
+  [[ $mode == lanes ]] && flags=(--lane-offset 3)
   echo "== $agents agents with crossing goals for at most $seconds simulated seconds (staggered decisions, $mode)"
   "$sgrl" run "$building_cells" --agents "$agents" --seed 1 --stagger --min-length 100 --max-seconds "$seconds" \
     "${flags[@]}" --json --png "$samples_out/crowd_$mode.png" >"$samples_out/crowd_$mode.json" || true
@@ -26,4 +27,4 @@ for k in r:
 print("   final status:", dict(collections.Counter(a["status"] for a in r["per_agent"])))
 PY
 done
-echo "wrote $samples_out/crowd_{paper,skip}.{json,png}"
+echo "wrote $samples_out/crowd_{paper,lanes}.{json,png}"

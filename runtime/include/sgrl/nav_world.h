@@ -169,13 +169,14 @@ struct AgentDef {
   /// free) first turns on the spot, tracks at 0.5 rad/s in opposite directions, until
   /// it faces its current subgoal (AgentState::turningInPlace), then decides again.
   bool replanWhenStuck = true;
-  /// Before each decision, pass the current subgoal while the one after it can be seen
-  /// from the agent: the straight segment to it crosses only free cells of the planning
-  /// grid (NavWorld::planningGrid(), whose free cells keep the agent's clearance), each
-  /// pass a SubgoalReached event. Agents then cut the corners where a crowd on shared
-  /// plans would queue for the same subgoal. Default off: the paper's Figure 5, where
-  /// each subgoal is passed within its tolerance.
-  bool skipVisibleSubgoals = false;
+  /// World units; finite. 0 (the default): the agent drives through the plan's own
+  /// subgoals, the corners of a shortest path, as in the paper. Otherwise each
+  /// intermediate subgoal is moved this far to the right of the direction of travel
+  /// (negative: to the left), where the moved point and the legs to and from it cross
+  /// only free cells of the planning grid (else it stays). Agents crossing each other on
+  /// shared corridors then keep to separate lanes, as traffic does, instead of meeting
+  /// head-on on the one shortest line. A crowd knob (docs/nav-world-results.md).
+  double laneOffset = 0.0;
   /// Handed back in every event of this agent.
   std::uint64_t userData = 0;
 

@@ -223,6 +223,9 @@ Result<int> stepsPerDecision(const AgentDef& def, const NavWorldDef& world) {
   if (!(std::isfinite(def.stuckSeconds) && def.stuckSeconds > 0.0))
     return Error{"NavWorld::addAgent: AgentDef.stuckSeconds is " + number(def.stuckSeconds) +
                  "; expected seconds > 0 (default 10)"};
+  if (!std::isfinite(def.laneOffset))
+    return Error{"NavWorld::addAgent: AgentDef.laneOffset is " + number(def.laneOffset) +
+                 "; expected finite world units (0: the plan's own subgoals, > 0 keep right, < 0 keep left)"};
   if (!(std::isfinite(def.stuckRadius) && def.stuckRadius > 0.0))
     return Error{"NavWorld::addAgent: AgentDef.stuckRadius is " + number(def.stuckRadius) +
                  "; expected world units > 0 (default 1.25)"};
@@ -366,6 +369,33 @@ std::size_t NavWorld::agentCount() const { return state_->agentCount; }
 
 namespace {
 
+/// AgentDef::laneOffset: moves each intermediate subgoal, in order, laneOffset to the
+/// right of the bisector of its legs in and out, where the moved point and both legs
+/// (from the subgoal before it as already moved, to the next as planned) cross only free
+/// cells of the planning grid.
+void keepToLane(const Grid& planning, AgentSlot& agent) {
+  Vec2 previous{agent.pose.x, agent.pose.y};
+  for (std::size_t i = 0; i + 1 < agent.subgoals.size(); ++i) {
+    const Vec2 here = agent.subgoals[i];
+    const Vec2 next = agent.subgoals[i + 1];
+    const double legIn = portableHypot(here.x - previous.x, here.y - previous.y);
+    const double legOut = portableHypot(next.x - here.x, next.y - here.y);
+    if (legIn > 0.0 && legOut > 0.0) {
+      // The direction of travel through the subgoal: the mean of the two legs' directions.
+      const double dx = (here.x - previous.x) / legIn + (next.x - here.x) / legOut;
+      const double dy = (here.y - previous.y) / legIn + (next.y - here.y) / legOut;
+      const double length = portableHypot(dx, dy);
+      if (length > 1e-9) {
+        const double scale = agent.def.laneOffset / length;
+        const Vec2 moved{here.x + dy * scale, here.y - dx * scale};  // right of (dx, dy)
+        if (detail::segmentClear(planning, previous, moved) && detail::segmentClear(planning, moved, next))
+          agent.subgoals[i] = moved;
+      }
+    }
+    previous = agent.subgoals[i];
+  }
+}
+
 /// Plans agent from its pose to goal; fills its subgoals and status. Its events (no path,
 /// or already there) go to `events`: the queue of the next step when the host set the
 /// goal, the current step's events when the world re-planned during a step.
@@ -398,6 +428,7 @@ GoalPlan plan(NavWorldState& w, AgentSlot& agent, AgentId id, Vec2 goal, std::ve
     agent.subgoals.push_back(planning.cellCenter(waypoints[i].x, waypoints[i].y));
   agent.goal = w.path.goalSnapped ? planning.cellCenter(w.path.goal.x, w.path.goal.y) : goal;
   agent.subgoals.push_back(agent.goal);
+  if (agent.def.laneOffset != 0.0) keepToLane(currentPlanningGrid(w), agent);
   result.goal = agent.goal;
   result.subgoalCount = agent.subgoals.size();
   result.pathLength = remainingDistance(agent);
@@ -691,26 +722,9 @@ void decideChunks(void* context) {
   }
 }
 
-/// AgentDef::skipVisibleSubgoals, before a decision: passes the current subgoal while
-/// the one after it is in sight on the planning grid.
-void skipVisibleSubgoals(NavWorldState& w, AgentSlot& agent, AgentId id) {
-  const Grid& planning = currentPlanningGrid(w);
-  while (agent.subgoalIndex + 1 < agent.subgoals.size() &&
-         detail::segmentClear(planning, {agent.pose.x, agent.pose.y}, agent.subgoals[agent.subgoalIndex + 1])) {
-    w.events.push_back(eventOf(NavEventKind::SubgoalReached, agent, id));
-    ++agent.subgoalIndex;
-  }
-}
-
 /// One fixed step: decisions first (on a scene nothing writes), then every moving agent
 /// in slot order holds its action for one step, unless that would overlap something.
 void runFixedStep(NavWorldState& w) {
-  for (std::uint32_t i = 0; i < w.agents.size(); ++i) {
-    AgentSlot& agent = w.agents[i];
-    if (agent.alive && agent.def.skipVisibleSubgoals && agent.status == AgentStatus::Moving && !agent.turningInPlace &&
-        agent.stepsUntilDecision == 0)
-      skipVisibleSubgoals(w, agent, {i + 1, agent.generation, w.tag});
-  }
   if (w.workers && w.agents.size() > kSlotsPerChunk) {
     DecisionRound round{&w};
     w.workers->run(decideChunks, &round);

@@ -1,7 +1,7 @@
 #pragma once
 // Whether a straight segment stays on free cells of a grid. Private to the world module:
-// NavWorld's subgoal skipping (AgentDef::skipVisibleSubgoals) asks it of the planning
-// grid, whose free cells keep the agent's clearance from every wall.
+// NavWorld's lanes (AgentDef::laneOffset) ask it of the planning grid, whose free cells
+// keep the agent's clearance from every wall.
 #include "sgrl/grid.h"
 
 namespace sgrl::detail {

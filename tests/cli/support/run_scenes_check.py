@@ -239,8 +239,10 @@ def check_crowd(report_path, trajectory_path, agents):
     for agent, t, x, y, _ in (tuple(r) for r in list(csv.reader(open(trajectory_path)))[1:]):
         by_time[t][int(agent)] = (float(x), float(y))
     assert len(by_time["0.0"]) == n
-    for a in report["per_agent"]:
+    last = max(by_time, key=float)
+    for i, a in enumerate(report["per_agent"]):
         assert math.dist(a["from"], a["to"]) > 0, a
+        assert math.dist(a["end"], by_time[last][i]) < 1e-9, ("end is not the last pose", a, by_time[last][i])
     for t, where in by_time.items():
         points = list(where.values())
         for i in range(len(points)):
