@@ -146,7 +146,7 @@ Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& pro
   output.sourceFormat = imported->format;
 
   input.grid = std::move(grid);
-  input.alert = {options.robotRadius, options.safetyDistance};
+  input.alert = {options.robotRadius, options.safetyDistance, options.clearance};
   input.graphKind = options.graph;
   input.hierarchy = options.hierarchy;
   input.sa = std::move(*sa);
@@ -170,6 +170,7 @@ Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& pro
       {"units", jsonText(options.units == BakeUnits::Cells ? "cells" : "map")},
       {"robot_radius", jsonText(options.robotRadius)},
       {"safety_distance", jsonText(options.safetyDistance)},
+      {"clearance", jsonText(clearanceRuleName(options.clearance))},
       {"graph", jsonText(navGraphKindName(options.graph))},
       {"distance_table_byte_limit", jsonText(options.hierarchy.distanceTableByteLimit)},
       {"sa_policy", jsonText(policySource(options.saPolicyPath, MdpKind::SubgoalApproaching))},

@@ -31,8 +31,9 @@ struct BakeOptions {
   int downsample = 1;  ///< merge N x N cells into one, >= 1
   DownsamplePolicy downsamplePolicy = DownsamplePolicy::AnyBlocked;
   BakeUnits units = BakeUnits::Map;
-  double robotRadius = 0.3;     ///< world units of the baked level (after --units)
-  double safetyDistance = 0.9;  ///< world units of the baked level
+  double robotRadius = 0.3;                              ///< world units of the baked level (after --units)
+  double safetyDistance = 0.9;                           ///< world units of the baked level
+  ClearanceRule clearance = ClearanceRule::CellCentres;  ///< what the alert threshold is measured to
   NavGraphKind graph = NavGraphKind::Hierarchy;
   SubgoalHierarchySettings hierarchy;
   /// Policy files; empty: the bundled samples/policies/sa.json and oa.json.

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "bake/bake.h"
+#include "clearance_option.h"
 #include "command.h"
 #include "render/atomic_file.h"
 #include "report_text.h"
@@ -22,6 +23,7 @@ struct BakeCommandOptions {
   std::string output;
   std::string downsamplePolicy = "any";
   std::string units = "map";
+  std::string clearance = "centres";
   std::string graph = "hierarchy";
   std::string policies;
   double tableLimitMiB = static_cast<double>(SubgoalHierarchySettings{}.distanceTableByteLimit) / (1 << 20);
@@ -61,6 +63,9 @@ int run(BakeCommandOptions& options) {
   if (options.units != "map" && options.units != "cells")
     return badInput("--units '" + options.units + "' is not valid; expected map (the map's own units) or cells");
   bake.units = options.units == "cells" ? tools::BakeUnits::Cells : tools::BakeUnits::Map;
+  const std::optional<ClearanceRule> clearance = parseClearanceRule(options.clearance);
+  if (!clearance) return badInput(badClearanceMessage(options.clearance));
+  bake.clearance = *clearance;
   Result<NavGraphKind> graph = parseGraph(options.graph);
   if (!graph) return badInput(graph.message());
   bake.graph = *graph;
@@ -107,6 +112,7 @@ int run(BakeCommandOptions& options) {
     report["edges"] = asset.edgeCount();
     report["alert"] = {{"robot_radius", asset.alert().robotRadius},
                        {"safety_distance", asset.alert().safetyDistance},
+                       {"clearance", clearanceRuleName(asset.alert().clearance)},
                        {"alert_cells", alertCellCount(asset.distanceMap(), asset.alert())}};
     nlohmann::ordered_json stages = nlohmann::ordered_json::object();
     for (const auto& stage : baked->stages) stages[stage.stage] = stage.milliseconds;
@@ -122,8 +128,10 @@ int run(BakeCommandOptions& options) {
               bake.mapPath.c_str(), baked->sourceFormat.c_str());
   std::printf("grid:      %d x %d cells, cell size %g, origin (%g, %g)\n", grid.width(), grid.height(), grid.cellSize(),
               grid.origin().x, grid.origin().y);
-  std::printf("alert:     radius %g + safety %g, %zu alert cells\n", asset.alert().robotRadius,
-              asset.alert().safetyDistance, alertCellCount(asset.distanceMap(), asset.alert()));
+  std::printf("alert:     radius %g + safety %g%s, %zu alert cells\n", asset.alert().robotRadius,
+              asset.alert().safetyDistance,
+              asset.alert().clearance == ClearanceRule::CellFaces ? " (to cell faces)" : "",
+              alertCellCount(asset.distanceMap(), asset.alert()));
   std::printf("graph:     %s, %zu subgoals, %zu edges\n", asset.graphDescription().c_str(), asset.subgoalCount(),
               asset.edgeCount());
   std::printf("sections: ");
@@ -163,6 +171,7 @@ const CommandRegistration registration{
       sub.add_option("--safety", bake.safetyDistance,
                      "Safety distance in world units (>= 0); cells closer than radius + safety are alert cells")
           ->capture_default_str();
+      sub.add_option("--clearance", options->clearance, kClearanceHelp)->capture_default_str();
       sub.add_option("--graph", options->graph,
                      "Graph: simple (the paper's SSG), two-level, or hierarchy (fastest queries; a distance table "
                      "or contraction where it pays)")

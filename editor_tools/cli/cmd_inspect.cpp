@@ -134,6 +134,7 @@ int run(const InspectOptions& options) {
     report["edges"] = asset.edgeCount();
     report["alert"] = {{"robot_radius", asset.alert().robotRadius},
                        {"safety_distance", asset.alert().safetyDistance},
+                       {"clearance", clearanceRuleName(asset.alert().clearance)},
                        {"threshold", asset.alert().threshold()},
                        {"alert_cells", alertCells},
                        {"plannable_cells", plannable}};
@@ -162,9 +163,9 @@ int run(const InspectOptions& options) {
                 section.known ? "" : "  (unknown, skipped)");
   std::printf("grid:      %d x %d cells, cell size %g, origin (%g, %g), %zu blocked\n", grid.width(), grid.height(),
               grid.cellSize(), grid.origin().x, grid.origin().y, grid.blockedCount());
-  std::printf("alert:     robot radius %g + safety %g = %g; %zu alert cells, %zu plannable cells\n",
-              asset.alert().robotRadius, asset.alert().safetyDistance, asset.alert().threshold(), alertCells,
-              plannable);
+  std::printf("alert:     robot radius %g + safety %g = %g%s; %zu alert cells, %zu plannable cells\n",
+              asset.alert().robotRadius, asset.alert().safetyDistance, asset.alert().threshold(),
+              asset.alert().clearance == ClearanceRule::CellFaces ? " (to cell faces)" : "", alertCells, plannable);
   std::printf("graph:     %s, %zu subgoals, %zu edges", asset.graphDescription().c_str(), asset.subgoalCount(),
               asset.edgeCount());
   if (graph.contains("global_subgoals"))

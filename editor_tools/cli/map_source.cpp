@@ -1,4 +1,5 @@
 #include "map_source.h"
+#include "clearance_option.h"
 
 #include <cctype>
 #include <cmath>
@@ -45,13 +46,14 @@ void addMapSourceOptions(CLI::App& sub, MapSourceOptions& options) {
       sub.add_option("--safety", options.safetyDistance,
                      "Safety distance in world units (>= 0); alert cells are closer than radius + safety")
           ->capture_default_str();
+  options.clearanceOption = sub.add_option("--clearance", options.clearance, kClearanceHelp)->capture_default_str();
 }
 
 namespace {
 
 Result<MapSource> loadNavSource(const MapSourceOptions& options) {
-  for (const CLI::Option* fixed :
-       {options.downsampleOption, options.downsamplePolicyOption, options.robotRadiusOption, options.safetyOption})
+  for (const CLI::Option* fixed : {options.downsampleOption, options.downsamplePolicyOption, options.robotRadiusOption,
+                                   options.safetyOption, options.clearanceOption})
     if (fixed != nullptr && fixed->count() > 0)
       return Error{fixed->get_name() + " does not apply to the baked level '" + options.path +
                    "' (its cells and alert areas were fixed by sgrl bake); bake it again to change them"};
@@ -80,6 +82,8 @@ Result<MapSource> loadMapSource(const MapSourceOptions& options) {
   if (!std::isfinite(options.safetyDistance) || options.safetyDistance < 0.0)
     return Error{"--safety " + formatNumber(options.safetyDistance) +
                  " is not valid; expected a distance >= 0 in world units"};
+  const std::optional<ClearanceRule> clearance = parseClearanceRule(options.clearance);
+  if (!clearance) return Error{badClearanceMessage(options.clearance)};
   std::error_code ec;
   if (!std::filesystem::exists(options.path, ec))
     return Error{"map file '" + options.path + "' does not exist (check the path)"};
@@ -93,7 +97,8 @@ Result<MapSource> loadMapSource(const MapSourceOptions& options) {
   if (!imported) return imported.error();
   if (imported->grid.width() <= 0 || imported->grid.height() <= 0)
     return Error{"map file '" + options.path + "' has no cells"};
-  return MapSource{std::move(*imported), AlertSettings{options.robotRadius, options.safetyDistance}, nullptr};
+  return MapSource{std::move(*imported), AlertSettings{options.robotRadius, options.safetyDistance, *clearance},
+                   nullptr};
 }
 
 Result<DistanceMap> buildDistanceMap(const MapSource& source) {

@@ -25,12 +25,14 @@ struct MapSourceOptions {
   std::string downsamplePolicy = "any";
   double robotRadius = AlertSettings{}.robotRadius;
   double safetyDistance = AlertSettings{}.safetyDistance;
+  std::string clearance = "centres";  ///< --clearance (clearance_option.h)
   /// The options that a .nav fixes at bake time (set by addMapSourceOptions; an error
   /// names any of them given with a .nav).
   CLI::Option* downsampleOption = nullptr;
   CLI::Option* downsamplePolicyOption = nullptr;
   CLI::Option* robotRadiusOption = nullptr;
   CLI::Option* safetyOption = nullptr;
+  CLI::Option* clearanceOption = nullptr;
 };
 
 /// Adds <map> (a map file or a .nav), --downsample, --downsample-policy, --robot-radius and --safety to `sub`.

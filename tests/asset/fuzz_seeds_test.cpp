@@ -49,6 +49,14 @@ std::vector<Seed> makeSeeds() {
     input.grid.setOrigin({-3.0, 1.5});
     add("alert-cells-24", buildOrFail(std::move(input)));
   }
+  // The face clearance rule: an ACLR section before ALRT, and alert cells of that rule.
+  {
+    AlertSettings faces{0.25, 0.05};
+    faces.clearance = ClearanceRule::CellFaces;
+    NavAssetInput input = makeInput(roomsGrid(24), NavGraphKind::Simple, faces);
+    input.grid.setCellSize(0.25);
+    add("alert-faces-24", buildOrFail(std::move(input)));
+  }
   // An unknown optional section, which the loader skips.
   {
     const NavAsset asset = seedAsset(16, NavGraphKind::Simple, HierarchySearch::Automatic);

@@ -186,5 +186,36 @@ TEST(NavAssetRoundTrip, ReserializingALoadedAssetGivesTheSameBytes) {
     }
 }
 
+// The face clearance rule travels in its own critical section (ACLR), which the default
+// centre rule never writes, so older runtimes still read default assets.
+TEST(NavAssetRoundTrip, TheFaceClearanceRuleIsKeptAndTheDefaultWritesNoSection) {
+  Grid grid(20, 20, 0.2);
+  grid.setBlocked({8, 8, 12, 12});
+  AlertSettings faces{0.3, 0.1};
+  faces.clearance = ClearanceRule::CellFaces;
+  Result<NavAsset> built = NavAsset::build(makeInput(grid, NavGraphKind::Simple, faces));
+  ASSERT_TRUE(built.ok()) << built.message();
+  const std::vector<std::uint8_t> bytes = built->serialize();
+  Result<NavAsset> loaded = loadBytes(bytes);
+  ASSERT_TRUE(loaded.ok()) << loaded.message();
+  EXPECT_EQ(loaded->alert().clearance, ClearanceRule::CellFaces);
+  EXPECT_EQ(loaded->planningGrid(), planningGrid(loaded->distanceMap(), faces));
+  EXPECT_EQ(loaded->serialize(), bytes);
+  const auto hasSection = [](const NavAsset& asset, const char* type) {
+    for (const NavSectionInfo& section : asset.sections())
+      if (section.type == type) return true;
+    return false;
+  };
+  EXPECT_TRUE(hasSection(*loaded, "ACLR"));
+  Result<NavAsset> centres = NavAsset::build(makeInput(grid, NavGraphKind::Simple, AlertSettings{0.3, 0.1}));
+  ASSERT_TRUE(centres.ok());
+  Result<NavAsset> centresLoaded = loadBytes(centres->serialize());
+  ASSERT_TRUE(centresLoaded.ok());
+  EXPECT_FALSE(hasSection(*centresLoaded, "ACLR"));
+  EXPECT_EQ(centresLoaded->alert().clearance, ClearanceRule::CellCentres);
+  // The two rules differ on this map, so a reader that ignored ACLR would fail the check.
+  EXPECT_NE(centres->planningGrid(), built->planningGrid());
+}
+
 }  // namespace
 }  // namespace sgrl::test

@@ -39,6 +39,24 @@ if(other_hash STREQUAL first_hash)
   message(FATAL_ERROR "a different robot radius baked identical bytes")
 endif()
 
+# --clearance faces: the threshold measured to the wall faces blocks more cells, and the
+# asset keeps the rule (inspect reads it back); a .nav fixes it for the other commands.
+expect_success(bake "${OFFICE}" -o "${WORK_DIR}/office_faces.nav" --clearance faces --json --quiet)
+string(JSON faces_rule GET "${last_out}" alert clearance)
+string(JSON faces_alert GET "${last_out}" alert alert_cells)
+expect_success(inspect "${WORK_DIR}/office_faces.nav" --json)
+string(JSON inspected_rule GET "${last_out}" alert clearance)
+expect_success(inspect "${NAV}" --json)
+string(JSON centres_rule GET "${last_out}" alert clearance)
+string(JSON centres_alert GET "${last_out}" alert alert_cells)
+if(NOT faces_rule STREQUAL "faces" OR NOT inspected_rule STREQUAL "faces" OR NOT centres_rule STREQUAL "centres"
+   OR NOT faces_alert GREATER centres_alert)
+  message(FATAL_ERROR "--clearance faces: bake ${faces_rule} / inspect ${inspected_rule} / default ${centres_rule}, "
+                      "alert cells ${faces_alert} against ${centres_alert}")
+endif()
+expect_bad_input("--clearance 'edges' is not valid" bake "${OFFICE}" -o "${WORK_DIR}/x.nav" --clearance edges)
+expect_bad_input("--clearance does not apply" path "${NAV}" --from 5.5,5.5 --to 44.5,44.5 --clearance faces)
+
 # --- inspect: the documented keys, against the bake report and an independent build ------
 expect_success(inspect "${NAV}" --json)
 set(inspect_json "${last_out}")

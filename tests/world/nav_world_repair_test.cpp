@@ -211,6 +211,24 @@ TEST(NavWorldRepair, TheSameHoldsWithSmallCellsAndAnOffsetOrigin) {
   checkRandomEdits(std::make_shared<const NavAsset>(std::move(*built)), {-2.0, 3.0}, 3);
 }
 
+TEST(NavWorldRepair, TheSameHoldsUnderTheFaceClearanceRule) {
+  // The room above, with the alert measured to the cells' faces: the repair's reach must
+  // cover half a cell diagonal more than the threshold.
+  std::vector<std::string> rows = openRoomRows(40);
+  rows.resize(30);
+  rows.back() = std::string(40, '@');
+  for (int y = 6; y < 24; y += 8)
+    for (int x = 6; x < 34; x += 9) rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] = '@';
+  Grid grid = gridFromRows(rows);
+  grid.setCellSize(0.25);
+  AlertSettings alert{0.3, 0.1};
+  alert.clearance = ClearanceRule::CellFaces;
+  Result<NavAsset> built = NavAsset::build(makeInput(grid, NavGraphKind::Simple, alert));
+  ASSERT_TRUE(built.ok()) << built.message();
+  ASSERT_EQ(built->alert().clearance, ClearanceRule::CellFaces);
+  checkRandomEdits(std::make_shared<const NavAsset>(std::move(*built)), {1.0, 1.0}, 5);
+}
+
 TEST(NavWorldRepair, RemovingEveryObstacleRestoresTheAssetsPlanningAndPlans) {
   const std::shared_ptr<const NavAsset> asset = officeAsset();
   ASSERT_TRUE(asset);

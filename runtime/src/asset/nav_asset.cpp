@@ -163,6 +163,8 @@ class NavAssetWriter {
     };
     add("GRID", true, [&](asset::ByteWriter& out) { asset::writeGrid(out, asset.grid_); });
     add("DIST", true, [&](asset::ByteWriter& out) { asset::writeDistances(out, asset.distanceMap_); });
+    if (asset.alert_.clearance != ClearanceRule::CellCentres)
+      add("ACLR", true, [&](asset::ByteWriter& out) { asset::writeClearanceRule(out, asset.alert_.clearance); });
     add("ALRT", true, [&](asset::ByteWriter& out) { asset::writeAlert(out, asset.alert_, asset.planning_); });
     if (const SubgoalGraph* g = asset.simpleGraph())
       add("SSGR", true, [&](asset::ByteWriter& out) { NavGraphCodec::writeSimple(out, *g); });
@@ -194,7 +196,8 @@ class NavAssetReader {
         if (section.info.type == type) return &section;
       return nullptr;
     };
-    static constexpr const char* kKnown[] = {"GRID", "DIST", "ALRT", "SSGR", "TLSG", "SGHI", "SAPL", "OAPL", "BAKE"};
+    static constexpr const char* kKnown[] = {"GRID", "DIST", "ACLR", "ALRT", "SSGR",
+                                             "TLSG", "SGHI", "SAPL", "OAPL", "BAKE"};
     NavAsset asset;
     asset.formatVersion_ = container->version;
     for (const auto& section : sections) {
@@ -237,6 +240,10 @@ class NavAssetReader {
     {
       auto in = readerFor(*find("DIST"));
       if (!asset::readDistances(in, asset.grid_, asset.distanceMap_)) return damaged(in);
+    }
+    if (const asset::ParsedSection* rule = find("ACLR")) {
+      auto in = readerFor(*rule);
+      if (!asset::readClearanceRule(in, asset.alert_.clearance)) return damaged(in);
     }
     {
       auto in = readerFor(*find("ALRT"));

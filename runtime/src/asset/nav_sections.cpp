@@ -88,6 +88,18 @@ void writeAlert(ByteWriter& out, const AlertSettings& alert, const Grid& plannin
   out.array(planning.cells());
 }
 
+void writeClearanceRule(ByteWriter& out, ClearanceRule rule) { out.u32(static_cast<std::uint32_t>(rule)); }
+
+bool readClearanceRule(ByteReader& in, ClearanceRule& rule) {
+  const std::uint32_t code = in.u32("rule");
+  if (in.failed()) return false;
+  if (code != static_cast<std::uint32_t>(ClearanceRule::CellCentres) &&
+      code != static_cast<std::uint32_t>(ClearanceRule::CellFaces))
+    return in.fail("rule", std::to_string(code) + " is not a clearance rule (0 centres, 1 faces)");
+  rule = static_cast<ClearanceRule>(code);
+  return in.expectEnd();
+}
+
 bool readAlert(ByteReader& in, const DistanceMap& map, AlertSettings& alert, Grid& planning) {
   alert.robotRadius = in.f64("robot_radius");
   alert.safetyDistance = in.f64("safety_distance");
@@ -103,7 +115,8 @@ bool readAlert(ByteReader& in, const DistanceMap& map, AlertSettings& alert, Gri
   Grid computed = planningGrid(map, alert);
   if (computed.cells() != cells)
     return in.fail("planning_cells", "differs from the alert areas of the distance map (radius + safety " +
-                                         number(alert.threshold()) + ")");
+                                         number(alert.threshold()) + ", measured to cell " +
+                                         clearanceRuleName(alert.clearance) + ")");
   planning = std::move(computed);
   return true;
 }

@@ -20,7 +20,13 @@ bool readDistances(ByteReader& in, const Grid& grid, DistanceMap& out);
 /// The alert settings and the planning grid; the stored planning grid must equal the one
 /// the distance map and settings give.
 void writeAlert(ByteWriter& out, const AlertSettings& alert, const Grid& planning);
+/// readAlert checks the planning cells against the alert areas of `alert.clearance`,
+/// which the caller sets first (from ACLR, or the default centre rule without it).
 bool readAlert(ByteReader& in, const DistanceMap& map, AlertSettings& alert, Grid& planning);
+/// ACLR: the alert clearance rule, written only when it is not the paper's centre rule,
+/// so that older runtimes still read default assets and refuse the others.
+void writeClearanceRule(ByteWriter& out, ClearanceRule rule);
+bool readClearanceRule(ByteReader& in, ClearanceRule& rule);
 
 void writePolicy(ByteWriter& out, const NavPolicy& policy);
 bool readPolicy(ByteReader& in, MdpKind expected, NavPolicy& out);

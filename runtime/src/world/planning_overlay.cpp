@@ -54,8 +54,9 @@ CellRect PlanningOverlay::count(const NavAsset& asset, const std::vector<CellRun
 void PlanningOverlay::repairPlanning(const NavAsset& asset, CellRect changed) {
   if (changed.empty()) return;
   const Grid& planning = graph_->grid();
-  // An alert state flips only within the threshold of a cell that flipped.
-  const int reach = static_cast<int>(std::ceil(asset.alert().threshold() / planning.cellSize())) + 1;
+  // An alert state flips only within the threshold of a cell that flipped (plus half a
+  // cell diagonal under the face rule, which measures to the cell's square).
+  const int reach = static_cast<int>(std::ceil(asset.alert().threshold() / planning.cellSize())) + 2;
   const CellRect region{std::max(0, changed.x0 - reach), std::max(0, changed.y0 - reach),
                         std::min(planning.width(), changed.x1 + reach),
                         std::min(planning.height(), changed.y1 + reach)};
