@@ -12,15 +12,12 @@
 #include "asset/nav_graph_codec.h"
 #include "asset/nav_sections.h"
 #include "sgrl/detail/log.h"
+#include "sgrl/detail/message_number.h"
 
 namespace sgrl {
 namespace {
 
-std::string describeNumber(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
+std::string describeNumber(double value) { return detail::messageNumber(value, 6); }
 
 // Builds a graph of kind Graph on the planning grid into graph.
 template <class Graph, class Variant, class... Settings>

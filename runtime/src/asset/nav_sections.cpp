@@ -3,14 +3,13 @@
 #include <cmath>
 #include <limits>
 
+#include "sgrl/detail/message_number.h"
+
 namespace sgrl::asset {
 namespace {
 
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
+// Exact: the value came from a file and may be damaged anywhere in its bits.
+std::string number(double value) { return detail::messageNumber(value, 17); }
 
 constexpr std::uint32_t kMaxTextFields = 1024;
 constexpr std::size_t kMaxKeyLength = 256;

@@ -4,12 +4,12 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 #include <utility>
 
 #include "policy/local_decision.h"
+#include "sgrl/detail/message_number.h"
 #include "sgrl/portable_math.h"
 #include "sgrl/sensors.h"
 #include "world/decision_workers.h"
@@ -112,12 +112,7 @@ std::uint16_t nextWorldTag() {
   return static_cast<std::uint16_t>(counter.fetch_add(1, std::memory_order_relaxed) % 65535u + 1u);
 }
 
-/// A number for messages: 12 significant digits, so a value reads back as the host gave it.
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.12g", value);
-  return text;
-}
+std::string number(double value) { return detail::messageNumber(value); }
 
 const char* bodyKindName(BodyKind kind) {
   switch (kind) {
