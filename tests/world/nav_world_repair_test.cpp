@@ -195,9 +195,9 @@ TEST(NavWorldRepair, PlanningGridAndPlansEqualAFullRebuildAsObstaclesComeMoveAnd
   checkRandomEdits(officeAsset(), {3.5, 3.5}, 12);
 }
 
-TEST(NavWorldRepair, TheSameHoldsWithSmallCellsAndAnOffsetOrigin) {
-  // A 40 x 30 room of 0.25-unit cells at origin (-3, 2), with pillars, alert 0.3 + 0.1:
-  // obstacles then cover many cells and the alert reaches two cells out.
+/// A 40 x 30 room of 0.25-unit cells with pillars: with alert 0.3 + 0.1 obstacles cover
+/// many cells and the alert reaches two cells out.
+Grid pillarRoom() {
   std::vector<std::string> rows = openRoomRows(40);
   rows.resize(30);
   rows.back() = std::string(40, '@');
@@ -205,6 +205,11 @@ TEST(NavWorldRepair, TheSameHoldsWithSmallCellsAndAnOffsetOrigin) {
     for (int x = 6; x < 34; x += 9) rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] = '@';
   Grid grid = gridFromRows(rows);
   grid.setCellSize(0.25);
+  return grid;
+}
+
+TEST(NavWorldRepair, TheSameHoldsWithSmallCellsAndAnOffsetOrigin) {
+  Grid grid = pillarRoom();
   grid.setOrigin({-3.0, 2.0});
   Result<NavAsset> built = NavAsset::build(makeInput(grid, NavGraphKind::Simple, AlertSettings{0.3, 0.1}));
   ASSERT_TRUE(built.ok()) << built.message();
@@ -212,15 +217,9 @@ TEST(NavWorldRepair, TheSameHoldsWithSmallCellsAndAnOffsetOrigin) {
 }
 
 TEST(NavWorldRepair, TheSameHoldsUnderTheFaceClearanceRule) {
-  // The room above, with the alert measured to the cells' faces: the repair's reach must
+  // The pillar room with the alert measured to the cells' faces: the repair's reach must
   // cover half a cell diagonal more than the threshold.
-  std::vector<std::string> rows = openRoomRows(40);
-  rows.resize(30);
-  rows.back() = std::string(40, '@');
-  for (int y = 6; y < 24; y += 8)
-    for (int x = 6; x < 34; x += 9) rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] = '@';
-  Grid grid = gridFromRows(rows);
-  grid.setCellSize(0.25);
+  const Grid grid = pillarRoom();
   AlertSettings alert{0.3, 0.1};
   alert.clearance = ClearanceRule::CellFaces;
   Result<NavAsset> built = NavAsset::build(makeInput(grid, NavGraphKind::Simple, alert));
