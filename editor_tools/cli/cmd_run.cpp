@@ -99,6 +99,7 @@ nlohmann::ordered_json routeJson(const RouteRun& run, const QueryFigures& q, Vec
   row["ssg_path_length"] = q.ssgLength;
   row["length_ratio"] = ratio(run.trajectoryLength, q.ssgLength);
   row["action_switching_frequency"] = run.switchingFrequency();
+  row["oa_share"] = run.avoidingShare();
   row["h_time_us"] = q.ssg.medianMicroseconds;
   row["replans"] = run.final.replans;
   row["trajectory_sha256"] = tools::sha256Hex(run.trajectoryBytes);
@@ -140,7 +141,7 @@ Status writeOutputs(const RunOptions& options, const NavAsset& asset, const std:
 /// Means over routes: arrival, clean routes, switching, length ratio (arrived routes), H-times.
 nlohmann::ordered_json summaryJson(const std::vector<RouteRun>& runs, const std::vector<QueryFigures>& figures) {
   std::size_t arrived = 0, clean = 0, blocked = 0, placed = 0, replans = 0;
-  double switching = 0.0, lengthRatio = 0.0, ssgUs = 0.0, astarUs = 0.0;
+  double switching = 0.0, avoiding = 0.0, lengthRatio = 0.0, ssgUs = 0.0, astarUs = 0.0;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const RouteRun& run = runs[i];
     arrived += run.arrived() ? 1 : 0;
@@ -149,6 +150,7 @@ nlohmann::ordered_json summaryJson(const std::vector<RouteRun>& runs, const std:
     placed += run.boxes.size();
     replans += run.final.replans;
     switching += run.switchingFrequency();
+    avoiding += run.avoidingShare();
     if (run.arrived()) lengthRatio += ratio(run.trajectoryLength, figures[i].ssgLength);
     ssgUs += figures[i].ssg.medianMicroseconds;
     astarUs += figures[i].astar.medianMicroseconds;
@@ -163,6 +165,7 @@ nlohmann::ordered_json summaryJson(const std::vector<RouteRun>& runs, const std:
   summary["obstacles_placed"] = placed;
   summary["replans"] = replans;
   summary["mean_action_switching_frequency"] = ratio(switching, n);
+  summary["mean_oa_share"] = ratio(avoiding, n);
   summary["mean_length_ratio"] = ratio(lengthRatio, static_cast<double>(arrived));  // arrived routes only
   summary["mean_h_time_us"] = ratio(ssgUs, n);
   summary["mean_astar_h_time_us"] = ratio(astarUs, n);
@@ -220,8 +223,8 @@ int runOneRoute(const RunOptions& options, const std::shared_ptr<const NavAsset>
               state.blockedMoves, state.replans);
   std::printf("length:     trajectory %.3f, SSG path %.3f world units (ratio %.3f)\n", run->trajectoryLength,
               figures.ssgLength, report["length_ratio"].get<double>());
-  std::printf("switching:  %.3f (%zu changes in %zu decisions)\n", run->switchingFrequency(), state.actionChanges,
-              state.decisions);
+  std::printf("switching:  %.3f (%zu changes in %zu decisions; OA took %.0f %% of them)\n", run->switchingFrequency(),
+              state.actionChanges, state.decisions, 100.0 * run->avoidingShare());
   std::printf("H-time:     %.2f us (median of %zu queries)\n", figures.ssg.medianMicroseconds, figures.ssg.queries);
   std::printf("grid A*:    %.2f us (median of %zu queries), %.1f x the SSG H-time\n", figures.astar.medianMicroseconds,
               figures.astar.queries, report["astar_over_ssg_h_time"].get<double>());

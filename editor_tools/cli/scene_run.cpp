@@ -57,6 +57,11 @@ double RouteRun::switchingFrequency() const {
   return final.decisions > 0 ? static_cast<double>(final.actionChanges) / static_cast<double>(final.decisions) : 0.0;
 }
 
+double RouteRun::avoidingShare() const {
+  return final.decisions > 0 ? static_cast<double>(final.avoidingDecisions) / static_cast<double>(final.decisions)
+                             : 0.0;
+}
+
 Result<RouteRun> runRoute(const std::shared_ptr<const NavAsset>& asset, const RouteSpec& spec) {
   Result<NavWorld> created = NavWorld::create(asset);
   if (!created) return created.error();

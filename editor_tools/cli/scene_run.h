@@ -58,6 +58,8 @@ struct RouteRun {
   double timeLimitSeconds = 0.0;
   bool arrived() const { return final.status == AgentStatus::Arrived; }
   double switchingFrequency() const;
+  /// Share of the decisions the OA policy took (0 with none).
+  double avoidingShare() const;
 };
 
 /// Runs one route in a fresh world on asset. Errors name the option: "--from ..." when the

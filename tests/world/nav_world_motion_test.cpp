@@ -519,6 +519,8 @@ CorridorRun runCorridor(const std::shared_ptr<const NavAsset>& asset, const std:
     run.poses.push_back(s.pose);
     if (!overlapViolations(asset->grid(), placed, {s.pose}, 0.3).empty()) run.overlapped = true;
   }
+  EXPECT_EQ(stateOf(world, id).avoidingDecisions, static_cast<std::size_t>(run.oaDecisions))
+      << "AgentState::avoidingDecisions against the OA decisions seen step by step";
   return run;
 }
 

@@ -214,14 +214,15 @@ struct AgentState {
   std::optional<Action> action;  ///< the action being held (none before the first decision)
   MdpKind mdp = MdpKind::SubgoalApproaching;  ///< which policy chose it
   AgentStatus status = AgentStatus::Idle;
-  std::vector<Vec2> subgoals;      ///< the plan: world points, the last one is the goal
-  std::size_t subgoalIndex = 0;    ///< the subgoal being approached (== subgoals.size() once arrived)
-  double remainingDistance = 0.0;  ///< straight to the current subgoal, then along the plan; world units
-  std::size_t decisions = 0;       ///< decisions taken since the goal was set
-  std::size_t actionChanges = 0;   ///< decisions whose action differed from the one before
-  std::size_t blockedMoves = 0;    ///< fixed steps refused since the goal was set
-  std::size_t replans = 0;         ///< plans made again because the agent was stuck, since setGoal
-  bool turningInPlace = false;     ///< recovering from a jam (AgentDef::replanWhenStuck): no action held
+  std::vector<Vec2> subgoals;         ///< the plan: world points, the last one is the goal
+  std::size_t subgoalIndex = 0;       ///< the subgoal being approached (== subgoals.size() once arrived)
+  double remainingDistance = 0.0;     ///< straight to the current subgoal, then along the plan; world units
+  std::size_t decisions = 0;          ///< decisions taken since the goal was set
+  std::size_t actionChanges = 0;      ///< decisions whose action differed from the one before
+  std::size_t avoidingDecisions = 0;  ///< decisions the OA policy took (S_min < D_sa), since setGoal
+  std::size_t blockedMoves = 0;       ///< fixed steps refused since the goal was set
+  std::size_t replans = 0;            ///< plans made again because the agent was stuck, since setGoal
+  bool turningInPlace = false;        ///< recovering from a jam (AgentDef::replanWhenStuck): no action held
   std::uint64_t userData = 0;
 };
 

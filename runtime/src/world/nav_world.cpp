@@ -47,6 +47,7 @@ struct AgentSlot {
   bool turningInPlace = false;
   std::size_t decisions = 0;
   std::size_t actionChanges = 0;
+  std::size_t avoidingDecisions = 0;
   std::size_t blockedMoves = 0;
   std::int64_t movedInCall = -1;  ///< the step() call in which the pose last changed
   // Stuck detection (AgentDef::stuckSeconds): the closest approach to the current
@@ -444,7 +445,7 @@ Result<GoalPlan> NavWorld::setGoal(AgentId id, Vec2 goal) {
   dropQueuedEvents(w, id);
   agent->hasGoal = true;
   agent->requestedGoal = goal;
-  agent->decisions = agent->actionChanges = agent->blockedMoves = agent->replans = 0;
+  agent->decisions = agent->actionChanges = agent->avoidingDecisions = agent->blockedMoves = agent->replans = 0;
   agent->replannedSinceProgress = false;
   return plan(w, *agent, id, goal, w.pendingEvents);
 }
@@ -499,6 +500,7 @@ Result<AgentState> NavWorld::agent(AgentId id) const {
   s.remainingDistance = remainingDistance(*agent);
   s.decisions = agent->decisions;
   s.actionChanges = agent->actionChanges;
+  s.avoidingDecisions = agent->avoidingDecisions;
   s.blockedMoves = agent->blockedMoves;
   s.replans = agent->replans;
   s.turningInPlace = agent->turningInPlace;
@@ -690,6 +692,7 @@ void decideIfDue(NavWorldState& w, std::size_t index) {
   const LocalDecision d = detail::decide(w.scene, agent.parts, agent.pose, subgoal, agent.subgoalIndex,
                                          {agent.action, agent.mdp, agent.refusedActions}, agent.body);
   if (agent.action && *agent.action != d.action) ++agent.actionChanges;
+  if (d.mdp == MdpKind::ObstacleAvoiding) ++agent.avoidingDecisions;
   agent.action = d.action;
   agent.mdp = d.mdp;
   ++agent.decisions;

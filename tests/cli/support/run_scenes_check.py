@@ -146,6 +146,8 @@ def check_pairs(report_path, planning_path, count, min_length):
     assert s["routes"] == len(routes) and s["arrived"] == len(arrived), s
     assert abs(s["mean_action_switching_frequency"] -
                sum(r["action_switching_frequency"] for r in routes) / len(routes)) < 1e-12, s
+    assert all(0.0 <= r["oa_share"] <= 1.0 for r in routes), [r["oa_share"] for r in routes]
+    assert abs(s["mean_oa_share"] - sum(r["oa_share"] for r in routes) / len(routes)) < 1e-12, s
     if arrived:
         assert abs(s["mean_length_ratio"] - sum(r["length_ratio"] for r in arrived) / len(arrived)) < 1e-12, s
     assert abs(s["mean_h_time_us"] - sum(r["h_time_us"] for r in routes) / len(routes)) < 1e-9, s
