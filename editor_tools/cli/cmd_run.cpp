@@ -394,6 +394,8 @@ int run(RunOptions options) {
     return badInput("--lane-offset is not valid; expected finite world units (0: the paper's path)");
   if (!(options.agent.stuckRadius > 0.0) || !std::isfinite(options.agent.stuckRadius))
     return badInput("--stuck-radius is not valid; expected world units > 0 (default 1.25)");
+  if (!(options.agent.safeDistance > 0.0) || !std::isfinite(options.agent.safeDistance))
+    return badInput("--safe-distance is not valid; expected world units > 0 (D_sa, default 1.5)");
   if (!(options.agent.releaseMargin >= 0.0) || !std::isfinite(options.agent.releaseMargin))
     return badInput("--release-margin is not valid; expected world units >= 0 (0: the paper's Figure 5 rule)");
   if (!options.pngView.empty() && !parseSceneView(options.pngView))
@@ -472,6 +474,10 @@ const CommandRegistration registration{
                      "World units each intermediate subgoal is moved to the right of the direction of travel, "
                      "where the planning grid stays free (AgentDef::laneOffset; negative: left): crossing crowds "
                      "keep to lanes; 0 is the paper's path")
+          ->capture_default_str();
+      sub.add_option("--safe-distance", options->agent.safeDistance,
+                     "D_sa, world units: the OA policy acts while the nearest sensor reading is below it (the "
+                     "bundled OA policy was trained for 1.5, conventions 7.7)")
           ->capture_default_str();
       sub.add_option("--release-margin", options->agent.releaseMargin,
                      "OA, once acting, keeps acting until the nearest reading is D_sa + this (world units); 0 is "

@@ -32,6 +32,7 @@ AgentDef agentDef(const AgentOptions& options, Vec2 from) {
   def.useObstacleAvoidance = !options.saOnly;
   def.replanWhenStuck = options.replan;
   def.arbitration.releaseMargin = options.releaseMargin;
+  def.arbitration.safeDistance = options.safeDistance;
   def.stuckSeconds = options.stuckSeconds;
   def.stuckRadius = options.stuckRadius;
   def.laneOffset = options.laneOffset;

@@ -34,6 +34,8 @@ struct AgentOptions {
   double maxSeconds = 0.0;  ///< simulated seconds; 0: defaultTimeLimit of the (longest) plan
   /// ArbitrationSettings::releaseMargin, world units (0: the paper's Figure 5 rule).
   double releaseMargin = ArbitrationSettings{}.releaseMargin;
+  /// ArbitrationSettings::safeDistance (D_sa), world units: OA acts while S_min is below it.
+  double safeDistance = ArbitrationSettings{}.safeDistance;
   double stuckSeconds = AgentDef{}.stuckSeconds;  ///< AgentDef::stuckSeconds
   double stuckRadius = AgentDef{}.stuckRadius;    ///< AgentDef::stuckRadius
   double laneOffset = AgentDef{}.laneOffset;      ///< AgentDef::laneOffset

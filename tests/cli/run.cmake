@@ -82,5 +82,6 @@ expect_bad_input("does not exist" run "${WORK_DIR}/missing.nav" --from 3.5,3.5 -
 expect_bad_input("--png-view '5,5,1,9' is not valid" run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --png x.png
   --png-view 5,5,1,9)
 expect_bad_input("--stuck-radius is not valid" run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --stuck-radius 0)
+expect_bad_input("--safe-distance is not valid" run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --safe-distance 0)
 expect_bad_input("--lane-offset is not valid" run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --lane-offset inf)
 message(STATUS "sgrl run: arrived, 0 collisions, SSG ${ssg} = sgrl path, trajectory ${sha}")
