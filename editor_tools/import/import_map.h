@@ -5,6 +5,7 @@
 // the file, the line or field at fault, and what was expected.
 
 #include <string>
+#include <vector>
 
 #include "sgrl/grid.h"
 #include "sgrl/grid_downsample.h"
@@ -15,10 +16,22 @@ namespace sgrl::tools {
 /// Owned by the runtime (sgrl/grid_downsample.h); reused here.
 using DownsamplePolicy = sgrl::DownsamplePolicy;
 
+/// Tiled objects: when a shape blocks a cell it overlaps (docs/importing-maps.md, "Object layers").
+enum class TiledCoverage {
+  Any,   ///< any overlap with positive area (conservative: never opens a gap a wall closes)
+  Half,  ///< the shape covers at least half of the cell's area
+};
+
 struct ImportOptions {
-  double imageThreshold = 0.5;      ///< plain images: occupancy (1 - brightness) above this is blocked; in [0, 1]
-  std::string tiledCollisionLayer;  ///< Tiled: layer name to use; empty = auto (see docs/importing-maps.md)
+  double imageThreshold = 0.5;  ///< plain images: occupancy (1 - brightness) above this is blocked; in [0, 1]
+  /// Tiled: the tile or object layer(s) with exactly this name hold the walls; empty = the automatic rule
+  /// (docs/importing-maps.md, "The collision rule"). CLI: --collision-layer.
+  std::string tiledCollisionLayer;
   std::string tiledCollisionProperty = "collision";  ///< Tiled: bool tile/layer property marking blocked tiles
+  /// Tiled object layers: only objects whose name or class (type) equals one of these are walls; empty = every
+  /// rectangle, polygon and ellipse of the collision object layers. CLI: --collision-objects (repeatable).
+  std::vector<std::string> tiledCollisionObjects;
+  TiledCoverage tiledCoverage = TiledCoverage::Any;  ///< Tiled objects: coverage rule. CLI: --coverage any|half
   int downsampleFactor = 1;                          ///< >= 1; coarse cell = factor x factor fine cells
   DownsamplePolicy downsamplePolicy = DownsamplePolicy::AnyBlocked;
 };

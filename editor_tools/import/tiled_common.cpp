@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "import/import_text.h"
+#include "import/tiled_objects.h"
 
 namespace sgrl::tools::detail {
 
@@ -118,34 +119,97 @@ Status checkChunkDensity(const TiledMapData& map, const Bounds& all, const std::
 
 }  // namespace
 
-Result<Grid> buildTiledGrid(TiledMapData map, const ImportOptions& options, const std::string& source) {
-  if (map.layers.empty()) return importError(source, "layers", "the map has no tile layer; expected at least one");
+namespace {
 
-  // Which layers count, and whether any non-empty tile or only collision tiles block.
-  std::vector<const TiledTileLayer*> chosen;
-  bool onlyCollisionTiles = false;
+// The layers whose contents are walls, under the rule of tiled_import.h.
+struct CollisionChoice {
+  std::vector<const TiledTileLayer*> tiles;
+  std::vector<const TiledObjectLayer*> objects;
+  bool onlyCollisionTiles = false;  ///< rule 4: only tileset tiles with the property block
+  std::string what;                 ///< what marks collision, for messages
+};
+
+std::string quotedList(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& name : names) out += (out.empty() ? "'" : ", '") + name + "'";
+  return out;
+}
+
+// "tile layers 'a', 'b'; object layers 'c'": every layer the importer read, by kind.
+std::string layerInventory(const TiledMapData& map) {
+  std::vector<std::string> tiles, objects;
+  for (const auto& layer : map.layers) tiles.push_back(layer.name);
+  for (const auto& layer : map.objectLayers) objects.push_back(layer.name);
+  return (tiles.empty() ? std::string("no tile layer") : "tile layers " + quotedList(tiles)) + "; " +
+         (objects.empty() ? std::string("no object layer") : "object layers " + quotedList(objects));
+}
+
+std::string howToMarkCollision(const ImportOptions& options) {
+  return "mark the walls with a tile or object layer named collision or walls, the bool property '" +
+         options.tiledCollisionProperty +
+         "' = true on a layer or on tileset tiles, or choose the layer with --collision-layer NAME";
+}
+
+std::string describeChosen(const CollisionChoice& choice) {
+  std::vector<std::string> names;
+  for (const TiledTileLayer* layer : choice.tiles) names.push_back(layer->name);
+  for (const TiledObjectLayer* layer : choice.objects) names.push_back(layer->name);
+  return "layer(s) " + quotedList(names);
+}
+
+template <class Pick>
+void pickLayers(const TiledMapData& map, CollisionChoice& choice, Pick&& pick) {
+  for (const auto& layer : map.layers)
+    if (pick(layer.name, layer.hasCollisionProperty)) choice.tiles.push_back(&layer);
+  for (const auto& layer : map.objectLayers)
+    if (pick(layer.name, layer.hasCollisionProperty)) choice.objects.push_back(&layer);
+}
+
+Result<CollisionChoice> chooseCollision(const TiledMapData& map, const ImportOptions& options,
+                                        const std::string& source) {
+  CollisionChoice choice;
+  const auto found = [&] { return !choice.tiles.empty() || !choice.objects.empty(); };
   if (!options.tiledCollisionLayer.empty()) {
-    for (const auto& layer : map.layers)
-      if (layer.name == options.tiledCollisionLayer) chosen.push_back(&layer);
-    if (chosen.empty()) {
-      std::string names;
-      for (const auto& layer : map.layers) names += (names.empty() ? "'" : ", '") + layer.name + "'";
+    pickLayers(map, choice, [&](const std::string& name, bool) { return name == options.tiledCollisionLayer; });
+    if (!found())
       return importError(source, "layers",
-                         "no tile layer named '" + options.tiledCollisionLayer +
-                             "' (option tiledCollisionLayer); tile layers are " + names);
-    }
+                         "no tile or object layer named '" + options.tiledCollisionLayer +
+                             "' (--collision-layer, option tiledCollisionLayer; names are matched exactly); " +
+                             layerInventory(map));
+    choice.what = describeChosen(choice) + " (--collision-layer)";
   }
-  if (chosen.empty())
-    for (const auto& layer : map.layers)
-      if (isCollisionName(layer.name)) chosen.push_back(&layer);
-  if (chosen.empty())
-    for (const auto& layer : map.layers)
-      if (layer.hasCollisionProperty) chosen.push_back(&layer);
-  if (chosen.empty() && !map.collisionGids.empty()) {
-    for (const auto& layer : map.layers) chosen.push_back(&layer);
-    onlyCollisionTiles = true;
+  if (!found()) {
+    pickLayers(map, choice, [](const std::string& name, bool) { return isCollisionName(name); });
+    if (found()) choice.what = describeChosen(choice) + " (named collision or walls)";
   }
-  if (chosen.empty()) chosen.push_back(&map.layers.front());
+  if (!found()) {
+    pickLayers(map, choice, [](const std::string&, bool property) { return property; });
+    if (found()) choice.what = describeChosen(choice) + " (property '" + options.tiledCollisionProperty + "')";
+  }
+  if (!found() && !map.collisionGids.empty()) {
+    for (const auto& layer : map.layers) choice.tiles.push_back(&layer);
+    choice.onlyCollisionTiles = true;
+    choice.what = "tileset tiles with property '" + options.tiledCollisionProperty + "'";
+  }
+  if (!found() && !choice.onlyCollisionTiles)
+    return importError(
+        source, "collision",
+        "nothing marks which cells are blocked (" + layerInventory(map) + "); " + howToMarkCollision(options));
+  if (!options.tiledCollisionObjects.empty() && choice.objects.empty())
+    return importError(source, "collision objects",
+                       "--collision-objects " + quotedList(options.tiledCollisionObjects) +
+                           " filters objects, but collision comes from " + choice.what +
+                           ", no object layer; choose the object layer with --collision-layer NAME (" +
+                           layerInventory(map) + ")");
+  return choice;
+}
+
+}  // namespace
+
+Result<Grid> buildTiledGrid(TiledMapData map, const ImportOptions& options, const std::string& source) {
+  if (map.layers.empty() && map.objectLayers.empty())
+    return importError(source, "layers", "the map has no tile layer and no object layer; expected at least one");
+  std::sort(map.collisionGids.begin(), map.collisionGids.end());
 
   // The grid spans the map (finite) or every tile layer's chunks (infinite).
   Bounds bounds;
@@ -161,28 +225,43 @@ Result<Grid> buildTiledGrid(TiledMapData map, const ImportOptions& options, cons
     return importError(
         source, map.infinite ? "chunks" : "width/height",
         "map of " + std::to_string(width) + " x " + std::to_string(height) + " tiles is empty or too large");
+  Result<CollisionChoice> choice = chooseCollision(map, options, source);
+  if (!choice) return choice.error();
 
-  for (const TiledTileLayer* layer : chosen)
+  for (const TiledTileLayer* layer : choice->tiles)
     for (const auto& block : layer->blocks)
       if (block.x < bounds.minX || block.y < bounds.minY || block.x + block.width > bounds.maxX ||
           block.y + block.height > bounds.maxY ||
           block.gids.size() != static_cast<std::size_t>(block.width * block.height))
         return importError(source, "layer '" + layer->name + "'", "tile data does not fit the map size");
 
-  std::sort(map.collisionGids.begin(), map.collisionGids.end());
   Grid grid(static_cast<int>(width), static_cast<int>(height));
-  for (const TiledTileLayer* layer : chosen)
+  const auto blockTile = [&](std::int64_t column, std::int64_t row) {  // Tiled tile coordinates, rows go down
+    grid.setBlocked(static_cast<int>(column - bounds.minX), static_cast<int>(bounds.maxY - 1 - row));
+  };
+  for (const TiledTileLayer* layer : choice->tiles)
     for (const auto& block : layer->blocks)
       for (std::int64_t row = 0; row < block.height; ++row)
         for (std::int64_t column = 0; column < block.width; ++column) {
           const std::uint32_t gid = block.gids[static_cast<std::size_t>(row * block.width + column)];
           if (gid == 0) continue;
-          if (onlyCollisionTiles && !std::binary_search(map.collisionGids.begin(), map.collisionGids.end(), gid))
+          if (choice->onlyCollisionTiles &&
+              !std::binary_search(map.collisionGids.begin(), map.collisionGids.end(), gid))
             continue;
-          const std::int64_t x = block.x + column - bounds.minX;
-          const std::int64_t y = bounds.maxY - 1 - (block.y + row);  // Tiled rows go down
-          grid.setBlocked(static_cast<int>(x), static_cast<int>(y));
+          blockTile(block.x + column, block.y + row);
         }
+  if (Status objects = rasteriseObjectLayers(choice->objects, map, options,
+                                             {bounds.minX, bounds.minY, bounds.maxX, bounds.maxY}, blockTile, source);
+      !objects)
+    return objects.error();
+
+  // A level where nothing or everything is a wall is never what the map's author meant.
+  const std::size_t blocked = grid.blockedCount(), cells = grid.cellCount();
+  if (blocked == cells || blocked == 0)
+    return importError(source, "collision",
+                       choice->what + (blocked == 0 ? " leave every cell free" : " block every cell") + " (" +
+                           std::to_string(blocked) + " of " + std::to_string(cells) + " cells blocked; " +
+                           layerInventory(map) + "); " + howToMarkCollision(options));
   return grid;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "import/import_map.h"
@@ -34,11 +35,37 @@ struct TiledTileLayer {
   std::vector<TiledBlock> blocks;
 };
 
+/// What an object is in Tiled. Only rectangles, polygons and ellipses enclose an area;
+/// the others are read so that messages can name them, and never block a cell.
+enum class TiledShape { Rectangle, Ellipse, Polygon, Polyline, Point, Text, Tile };
+
+/// One object, in Tiled pixels (x right, y down) as the file stores it.
+struct TiledObject {
+  std::int64_t id = 0;
+  std::string name;
+  std::string className;  ///< "type" (Tiled < 1.9, and 1.10+) or "class" (1.9)
+  TiledShape shape = TiledShape::Rectangle;
+  double x = 0.0, y = 0.0;           ///< top-left of a rectangle / ellipse, first point's origin of a polygon
+  double width = 0.0, height = 0.0;  ///< rectangle and ellipse
+  double rotation = 0.0;             ///< degrees, clockwise on screen, about (x, y)
+  std::vector<std::pair<double, double>> points;  ///< polygon / polyline, relative to (x, y)
+  std::string templateFile;                       ///< an instance of a template (.tx): its shape is not read
+};
+
+struct TiledObjectLayer {
+  std::string name;
+  bool hasCollisionProperty = false;    ///< the layer (or a parent group) has <property> = true
+  double offsetX = 0.0, offsetY = 0.0;  ///< pixels: the layer's offsetx/offsety plus its groups'
+  std::vector<TiledObject> objects;
+};
+
 struct TiledMapData {
-  std::int64_t width = 0, height = 0;  ///< map size in tiles (finite maps)
+  std::int64_t width = 0, height = 0;          ///< map size in tiles (finite maps)
+  std::int64_t tileWidth = 0, tileHeight = 0;  ///< pixels per tile (0 when absent); objects need them
   bool infinite = false;
-  std::vector<TiledTileLayer> layers;        ///< tile layers in document order, groups flattened
-  std::vector<std::uint32_t> collisionGids;  ///< GIDs of tileset tiles with <property> = true (sorted)
+  std::vector<TiledTileLayer> layers;          ///< tile layers in document order, groups flattened
+  std::vector<TiledObjectLayer> objectLayers;  ///< object layers in document order, groups flattened
+  std::vector<std::uint32_t> collisionGids;    ///< GIDs of tileset tiles with <property> = true (sorted)
 };
 
 /// How a layer's data is stored.

@@ -6,13 +6,19 @@
 // flags (top 4 bits of each GID) are cleared. One tile = one cell (cell size 1,
 // origin (0, 0)); the top tile row becomes the top grid row.
 //
-// Which tiles are blocked (the first rule that applies; see docs/importing-maps.md):
-//  1. options.tiledCollisionLayer set: every non-empty tile of the tile layer(s) with that name.
-//  2. tile layer(s) named "collision" or "walls" (any case): their non-empty tiles.
-//  3. tile layer(s) with bool property <tiledCollisionProperty> = true: their non-empty tiles.
+// Object layers: rectangles, polygons and ellipses (rotation, layer and group offsets)
+// are rasterised with ImportOptions::tiledCoverage; points, polylines, text and tile
+// objects never block (tiled_objects.h).
+//
+// Which cells are blocked (the first rule that applies; see docs/importing-maps.md):
+//  1. options.tiledCollisionLayer set: the tile and object layer(s) with exactly that name.
+//  2. tile or object layer(s) named "collision" or "walls" (any case).
+//  3. tile or object layer(s) with bool property <tiledCollisionProperty> = true.
 //  4. any tileset tile with bool property <tiledCollisionProperty> = true: cells holding
 //     such a tile in any tile layer.
-//  5. otherwise: non-empty tiles of the first tile layer.
+// Tile layers block with their non-empty tiles, object layers with the objects that pass
+// options.tiledCollisionObjects. No rule applies, or the grid is 100 % blocked or 100 %
+// free: the import fails with one line listing the layers and how to mark collision.
 
 #include <string>
 #include <string_view>

@@ -38,6 +38,17 @@ Result<std::string> optionalString(const json& object, const char* key, const st
   return it->get<std::string>();
 }
 
+// A number that may be absent (then `fallback`), integer or real.
+Result<double> optionalReal(const json& object, const char* key, const std::string& source, const std::string& where,
+                            double fallback = 0.0) {
+  const auto it = object.find(key);
+  if (it == object.end() || it->is_null()) return fallback;
+  if (!it->is_number())
+    return importError(source, where + ", field '" + key + "'",
+                       "is " + std::string(it->type_name()) + "; expected a number");
+  return it->get<double>();
+}
+
 bool truthyJson(const json& value) {
   if (value.is_boolean()) return value.get<bool>();
   if (value.is_string()) return detail::tiledTruthy(value.get<std::string>());
@@ -201,8 +212,102 @@ Status readTileLayer(const json& layer, bool inheritedProperty, detail::TiledMap
   return Status::success();
 }
 
-Status readLayers(const json& owner, bool inheritedProperty, detail::TiledMapData& map, const std::string& source,
-                  const std::string& where, const std::string& property, int depth) {
+Result<std::vector<std::pair<double, double>>> readPoints(const json& list, const std::string& source,
+                                                          const std::string& where) {
+  if (!list.is_array()) return importError(source, where, "expected an array of {x, y} points");
+  std::vector<std::pair<double, double>> points;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string pointWhere = where + "[" + std::to_string(i) + "]";
+    if (!list[i].is_object()) return importError(source, pointWhere, "expected an {x, y} point");
+    auto x = optionalReal(list[i], "x", source, pointWhere);
+    if (!x) return x.error();
+    auto y = optionalReal(list[i], "y", source, pointWhere);
+    if (!y) return y.error();
+    points.push_back({*x, *y});
+  }
+  return points;
+}
+
+Result<detail::TiledObject> readObject(const json& entry, const std::string& source, const std::string& where) {
+  if (!entry.is_object()) return importError(source, where, "expected an object");
+  detail::TiledObject object;
+  if (entry.contains("id")) {
+    auto id = intField(entry, "id", source, where);
+    if (!id) return id.error();
+    object.id = *id;
+  }
+  auto name = optionalString(entry, "name", source, where);
+  if (!name) return name.error();
+  object.name = *name;
+  for (const char* key : {"type", "class"}) {  // "class" in Tiled 1.9, "type" before and after
+    auto className = optionalString(entry, key, source, where);
+    if (!className) return className.error();
+    if (!className->empty()) object.className = *className;
+  }
+  auto templateFile = optionalString(entry, "template", source, where);
+  if (!templateFile) return templateFile.error();
+  object.templateFile = *templateFile;
+  for (auto [key, target] : {std::pair{"x", &object.x},
+                             {"y", &object.y},
+                             {"width", &object.width},
+                             {"height", &object.height},
+                             {"rotation", &object.rotation}}) {
+    auto value = optionalReal(entry, key, source, where);
+    if (!value) return value.error();
+    *target = *value;
+  }
+  const auto flag = [&](const char* key) {
+    return entry.contains(key) && entry[key].is_boolean() && entry[key].get<bool>();
+  };
+  if (flag("ellipse")) {
+    object.shape = detail::TiledShape::Ellipse;
+  } else if (flag("point")) {
+    object.shape = detail::TiledShape::Point;
+  } else if (entry.contains("polygon") || entry.contains("polyline")) {
+    const bool closed = entry.contains("polygon");
+    object.shape = closed ? detail::TiledShape::Polygon : detail::TiledShape::Polyline;
+    auto points = readPoints(entry[closed ? "polygon" : "polyline"], source,
+                             where + ", field '" + (closed ? "polygon" : "polyline") + "'");
+    if (!points) return points.error();
+    object.points = std::move(*points);
+  } else if (entry.contains("text")) {
+    object.shape = detail::TiledShape::Text;
+  } else if (entry.contains("gid")) {
+    object.shape = detail::TiledShape::Tile;
+  }
+  return object;
+}
+
+Status readObjectLayer(const json& layer, bool inheritedProperty, double offsetX, double offsetY,
+                       detail::TiledMapData& map, const std::string& source, const std::string& where,
+                       const std::string& property) {
+  detail::TiledObjectLayer objects;
+  auto name = optionalString(layer, "name", source, where);
+  if (!name) return name.error();
+  objects.name = *name;
+  const std::string named = where + " '" + objects.name + "'";
+  objects.hasCollisionProperty = inheritedProperty || hasTrueProperty(layer, property);
+  auto ownX = optionalReal(layer, "offsetx", source, named);
+  if (!ownX) return ownX.error();
+  auto ownY = optionalReal(layer, "offsety", source, named);
+  if (!ownY) return ownY.error();
+  objects.offsetX = offsetX + *ownX;
+  objects.offsetY = offsetY + *ownY;
+  if (const auto list = layer.find("objects"); list != layer.end()) {
+    if (!list->is_array()) return importError(source, named + ", field 'objects'", "expected an array");
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      auto object = readObject((*list)[i], source, named + ", objects[" + std::to_string(i) + "]");
+      if (!object) return object.error();
+      objects.objects.push_back(std::move(*object));
+    }
+  }
+  map.objectLayers.push_back(std::move(objects));
+  return Status::success();
+}
+
+// Groups pass their collision property and their pixel offset on to the layers inside.
+Status readLayers(const json& owner, bool inheritedProperty, double offsetX, double offsetY, detail::TiledMapData& map,
+                  const std::string& source, const std::string& where, const std::string& property, int depth) {
   const auto layers = owner.find("layers");
   if (layers == owner.end() || !layers->is_array())
     return importError(source, where.empty() ? "field 'layers'" : where + ", field 'layers'",
@@ -218,8 +323,19 @@ Status readLayers(const json& owner, bool inheritedProperty, detail::TiledMapDat
       if (Status ok = readTileLayer(layer, inheritedProperty, map, source, layerWhere, property); !ok) return ok;
     } else if (*type == "group") {
       const bool groupProperty = inheritedProperty || hasTrueProperty(layer, property);
-      if (Status ok = readLayers(layer, groupProperty, map, source, layerWhere, property, depth + 1); !ok) return ok;
-    } else if (*type != "objectgroup" && *type != "imagelayer") {
+      auto groupX = optionalReal(layer, "offsetx", source, layerWhere);
+      if (!groupX) return groupX.error();
+      auto groupY = optionalReal(layer, "offsety", source, layerWhere);
+      if (!groupY) return groupY.error();
+      if (Status ok = readLayers(layer, groupProperty, offsetX + *groupX, offsetY + *groupY, map, source, layerWhere,
+                                 property, depth + 1);
+          !ok)
+        return ok;
+    } else if (*type == "objectgroup") {
+      if (Status ok = readObjectLayer(layer, inheritedProperty, offsetX, offsetY, map, source, layerWhere, property);
+          !ok)
+        return ok;
+    } else if (*type != "imagelayer") {
       return importError(
           source, layerWhere + ", field 'type'",
           detail::quoted(*type) + " is not a layer type; expected tilelayer, group, objectgroup or imagelayer");
@@ -265,7 +381,14 @@ Result<Grid> parseJsonMap(std::string_view text, const std::string& path, const 
     map.height = *height;
   }
   if (Status ok = readTilesets(root, map, path, options.tiledCollisionProperty); !ok) return ok.error();
-  if (Status ok = readLayers(root, false, map, path, "", options.tiledCollisionProperty, 0); !ok) return ok.error();
+  for (auto [key, target] : {std::pair{"tilewidth", &map.tileWidth}, {"tileheight", &map.tileHeight}})
+    if (root.contains(key)) {
+      auto value = intField(root, key, path, "map");
+      if (!value) return value.error();
+      *target = *value;
+    }
+  if (Status ok = readLayers(root, false, 0.0, 0.0, map, path, "", options.tiledCollisionProperty, 0); !ok)
+    return ok.error();
   return detail::buildTiledGrid(std::move(map), options, path);
 }
 

@@ -1,7 +1,9 @@
 // Tiled XML maps (.tmx) and XML tilesets (.tsx), read with tinyxml2.
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cstring>
+#include <string_view>
 
 #include "import/import_text.h"
 #include "import/tiled_common.h"
@@ -35,6 +37,17 @@ Result<std::int64_t> intAttribute(const XMLElement& element, const char* name, c
 std::string stringAttribute(const XMLElement& element, const char* name) {
   const char* text = element.Attribute(name);
   return text ? std::string(text) : std::string();
+}
+
+// A real attribute that may be absent (then 0).
+Result<double> realAttribute(const XMLElement& element, const char* name, const std::string& source) {
+  const char* text = element.Attribute(name);
+  if (!text) return 0.0;
+  const auto value = detail::parseReal(text);
+  if (!value)
+    return importError(source, at(element) + ", attribute '" + name + "'",
+                       detail::quoted(text) + " is not valid; expected a number");
+  return *value;
 }
 
 bool hasTrueProperty(const XMLElement& owner, const std::string& property) {
@@ -152,15 +165,108 @@ Status readTileLayer(const XMLElement& layer, bool inheritedProperty, detail::Ti
   return Status::success();
 }
 
-Status readLayers(const XMLElement& owner, bool inheritedProperty, detail::TiledMapData& map, const std::string& source,
-                  const std::string& property, int depth) {
+// "x,y x,y ..." of <polygon>/<polyline>.
+Result<std::vector<std::pair<double, double>>> readPoints(const XMLElement& element, const std::string& source) {
+  std::vector<std::pair<double, double>> points;
+  const std::string text = stringAttribute(element, "points");
+  std::size_t position = 0;
+  while (position < text.size()) {
+    const std::size_t end = std::min(text.find(' ', position), text.size());
+    const std::string_view pair = std::string_view(text).substr(position, end - position);
+    position = end + 1;
+    if (detail::trim(pair).empty()) continue;
+    const std::size_t comma = pair.find(',');
+    const auto x = comma == std::string_view::npos ? std::nullopt : detail::parseReal(pair.substr(0, comma));
+    const auto y = comma == std::string_view::npos ? std::nullopt : detail::parseReal(pair.substr(comma + 1));
+    if (!x || !y)
+      return importError(source, at(element) + ", attribute 'points'",
+                         detail::quoted(pair) + " is not a point; expected x,y pairs separated by spaces");
+    points.push_back({*x, *y});
+  }
+  return points;
+}
+
+Result<detail::TiledObject> readObject(const XMLElement& element, const std::string& source) {
+  detail::TiledObject object;
+  auto id = intAttribute(element, "id", source, 0);
+  if (!id) return id.error();
+  object.id = *id;
+  object.name = stringAttribute(element, "name");
+  object.className = stringAttribute(element, "type");
+  if (object.className.empty()) object.className = stringAttribute(element, "class");  // Tiled 1.9
+  object.templateFile = stringAttribute(element, "template");
+  for (auto [key, target] : {std::pair{"x", &object.x},
+                             {"y", &object.y},
+                             {"width", &object.width},
+                             {"height", &object.height},
+                             {"rotation", &object.rotation}}) {
+    auto value = realAttribute(element, key, source);
+    if (!value) return value.error();
+    *target = *value;
+  }
+  if (element.FirstChildElement("ellipse")) {
+    object.shape = detail::TiledShape::Ellipse;
+  } else if (element.FirstChildElement("point")) {
+    object.shape = detail::TiledShape::Point;
+  } else if (const XMLElement* polygon = element.FirstChildElement("polygon"); polygon) {
+    object.shape = detail::TiledShape::Polygon;
+    auto points = readPoints(*polygon, source);
+    if (!points) return points.error();
+    object.points = std::move(*points);
+  } else if (const XMLElement* polyline = element.FirstChildElement("polyline"); polyline) {
+    object.shape = detail::TiledShape::Polyline;
+    auto points = readPoints(*polyline, source);
+    if (!points) return points.error();
+    object.points = std::move(*points);
+  } else if (element.FirstChildElement("text")) {
+    object.shape = detail::TiledShape::Text;
+  } else if (element.Attribute("gid")) {
+    object.shape = detail::TiledShape::Tile;
+  }
+  return object;
+}
+
+Status readObjectLayer(const XMLElement& layer, bool inheritedProperty, double offsetX, double offsetY,
+                       detail::TiledMapData& map, const std::string& source, const std::string& property) {
+  detail::TiledObjectLayer objects;
+  objects.name = stringAttribute(layer, "name");
+  objects.hasCollisionProperty = inheritedProperty || hasTrueProperty(layer, property);
+  auto ownX = realAttribute(layer, "offsetx", source);
+  if (!ownX) return ownX.error();
+  auto ownY = realAttribute(layer, "offsety", source);
+  if (!ownY) return ownY.error();
+  objects.offsetX = offsetX + *ownX;
+  objects.offsetY = offsetY + *ownY;
+  for (const XMLElement* element = layer.FirstChildElement("object"); element;
+       element = element->NextSiblingElement("object")) {
+    auto object = readObject(*element, source);
+    if (!object) return object.error();
+    objects.objects.push_back(std::move(*object));
+  }
+  map.objectLayers.push_back(std::move(objects));
+  return Status::success();
+}
+
+// Groups pass their collision property and their pixel offset on to the layers inside.
+Status readLayers(const XMLElement& owner, bool inheritedProperty, double offsetX, double offsetY,
+                  detail::TiledMapData& map, const std::string& source, const std::string& property, int depth) {
   if (depth > 64) return importError(source, at(owner), "group layers nest too deeply");
   for (const XMLElement* child = owner.FirstChildElement(); child; child = child->NextSiblingElement()) {
     if (std::strcmp(child->Name(), "layer") == 0) {
       if (Status ok = readTileLayer(*child, inheritedProperty, map, source, property); !ok) return ok;
+    } else if (std::strcmp(child->Name(), "objectgroup") == 0) {
+      if (Status ok = readObjectLayer(*child, inheritedProperty, offsetX, offsetY, map, source, property); !ok)
+        return ok;
     } else if (std::strcmp(child->Name(), "group") == 0) {
       const bool groupProperty = inheritedProperty || hasTrueProperty(*child, property);
-      if (Status ok = readLayers(*child, groupProperty, map, source, property, depth + 1); !ok) return ok;
+      auto groupX = realAttribute(*child, "offsetx", source);
+      if (!groupX) return groupX.error();
+      auto groupY = realAttribute(*child, "offsety", source);
+      if (!groupY) return groupY.error();
+      if (Status ok =
+              readLayers(*child, groupProperty, offsetX + *groupX, offsetY + *groupY, map, source, property, depth + 1);
+          !ok)
+        return ok;
     }
   }
   return Status::success();
@@ -203,7 +309,13 @@ Result<Grid> parseTiledTmx(std::string_view text, const std::string& path, const
   for (const XMLElement* tileset = root->FirstChildElement("tileset"); tileset;
        tileset = tileset->NextSiblingElement("tileset"))
     if (Status ok = readTileset(*tileset, map, path, options.tiledCollisionProperty); !ok) return ok.error();
-  if (Status ok = readLayers(*root, false, map, path, options.tiledCollisionProperty, 0); !ok) return ok.error();
+  for (auto [key, target] : {std::pair{"tilewidth", &map.tileWidth}, {"tileheight", &map.tileHeight}}) {
+    auto value = intAttribute(*root, key, path, 0);
+    if (!value) return value.error();
+    *target = *value;
+  }
+  if (Status ok = readLayers(*root, false, 0.0, 0.0, map, path, options.tiledCollisionProperty, 0); !ok)
+    return ok.error();
   return detail::buildTiledGrid(std::move(map), options, path);
 }
 

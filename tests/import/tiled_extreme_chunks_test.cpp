@@ -52,14 +52,16 @@ TEST(TiledExtremeChunks, JsonChunkAtInt64MinIsOutOfRange) {
     expectContains(grid.message(), "min.tmj: layers[0] 'walls', chunks[0]: position (");
     expectContains(grid.message(), "is out of range");
   }
-  // Just inside the documented coordinate range is still accepted.
+  // Just inside the documented coordinate range is still accepted (one wall and one free
+  // tile: a grid of walls only is refused as nothing to move in).
   const std::int64_t limit = std::int64_t{1} << 30;
-  const auto edge =
-      parseTiledJson(infiniteMap({{"walls", json::array({chunk(-limit, -limit, 2, 1)})}}).dump(), "edge.tmj", {});
+  json edgeChunk = chunk(-limit, -limit, 2, 1);
+  edgeChunk["data"][1] = 0;
+  const auto edge = parseTiledJson(infiniteMap({{"walls", json::array({edgeChunk})}}).dump(), "edge.tmj", {});
   ASSERT_TRUE(edge.ok()) << edge.message();
   EXPECT_EQ(edge->width(), 2);
   EXPECT_EQ(edge->height(), 1);
-  EXPECT_EQ(edge->blockedCount(), 2u);
+  EXPECT_EQ(edge->blockedCount(), 1u);
 }
 
 TEST(TiledExtremeChunks, TmxAttributeAtInt64MinIsInvalid) {

@@ -138,8 +138,7 @@ TEST(TiledImport, CollisionLayerRules) {
       {"rule 2: layer named walls", "ground", "Walls", false, "", 1},
       {"rule 2: layer named collision", "COLLISION", "ground", true, "", 0},
       {"rule 3: layer property", "ground", "props", true, "", 1},
-      {"rule 5: first tile layer", "base", "detail", false, "", 0},
-  };
+  };  // No rule applies: an error (TiledObjects.GroundAndTreesWithoutCollisionFailsListingTheLayers).
   int seed = 0;
   for (const Case& c : cases)
     for (bool tmx : {false, true}) {
@@ -157,16 +156,20 @@ TEST(TiledImport, CollisionLayerRules) {
 }
 
 TEST(TiledImport, CustomPropertyName) {
-  // Tile 1 has "collision"; asking for "solid" finds no tile, so rule 5 (first layer) applies.
+  // Tile 1 has "collision"; asking for "solid" finds no tile and no layer, so nothing marks
+  // collision (the first tile layer, all ground, was once taken: every cell blocked).
   const std::string dir = sgrl::test::scratchDir("tiled_property_name");
   Scenario s = propertyScenario(false, false, 7);
   const std::string path = writeMap(dir, s, Encoding::Csv, false, "m");
   ImportOptions options;
   options.tiledCollisionProperty = "solid";
   auto imported = importMap(path, options);
+  ASSERT_FALSE(imported.ok());
+  EXPECT_NE(imported.message().find("property 'solid'"), std::string::npos) << imported.message();
+  options.tiledCollisionProperty = "collision";
+  imported = importMap(path, options);
   ASSERT_TRUE(imported.ok()) << imported.message();
-  EXPECT_EQ(imported->grid.blockedCount(),
-            static_cast<std::size_t>(s.width * s.height));  // every ground tile is non-empty
+  expectGrid(imported->grid, s);
 }
 
 TEST(TiledImport, MissingOptionLayerIsAnError) {
