@@ -10,6 +10,7 @@
 
 #include "bake/bake.h"
 #include "command.h"
+#include "import_flags.h"
 #include "render/atomic_file.h"
 #include "report_text.h"
 #include "train/terminal_progress.h"
@@ -25,6 +26,7 @@ struct BakeCommandOptions {
   std::string graph = "hierarchy";
   std::string policies;
   double tableLimitMiB = static_cast<double>(SubgoalHierarchySettings{}.distanceTableByteLimit) / (1 << 20);
+  ImportFlags import;  ///< --collision-layer, --collision-objects, --coverage
   bool json = false;
   bool quiet = false;
 };
@@ -68,6 +70,8 @@ int run(BakeCommandOptions& options) {
     return badInput("--table-limit is not valid; expected 0..1048576 MiB");
   bake.hierarchy.distanceTableByteLimit = static_cast<std::size_t>(options.tableLimitMiB * (1 << 20));
   if (Status parsed = parsePolicies(options.policies, bake); !parsed) return badInput(parsed.message());
+  if (Status flags = applyImportFlags(options.import, bake.mapPath, bake.import); !flags)
+    return badInput(flags.message());
   if (options.output.empty()) return badInput("no output file given; pass -o level.nav");
   std::error_code ec;
   if (std::filesystem::exists(options.output, ec) && std::filesystem::equivalent(options.output, bake.mapPath, ec))
@@ -170,9 +174,7 @@ const CommandRegistration registration{
       sub.add_option("--table-limit", options->tableLimitMiB,
                      "Hierarchy: largest distance table in MiB (10 bytes per pair of global subgoals)")
           ->capture_default_str();
-      sub.add_option("--collision-layer", bake.import.tiledCollisionLayer,
-                     "Tiled maps: the tile layer whose non-empty tiles are walls (default: the automatic rule of "
-                     "docs/importing-maps.md)");
+      addImportFlags(sub, options->import);
       sub.add_option("--policies", options->policies,
                      "SA and OA policy files SA,OA (sgrl train); default: the bundled samples/policies");
       sub.add_flag("--json", options->json, "Print a JSON report: stage times, sizes, sections");

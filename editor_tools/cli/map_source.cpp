@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <vector>
 
 #include "import/import_text.h"
 
@@ -45,13 +46,16 @@ void addMapSourceOptions(CLI::App& sub, MapSourceOptions& options) {
       sub.add_option("--safety", options.safetyDistance,
                      "Safety distance in world units (>= 0); alert cells are closer than radius + safety")
           ->capture_default_str();
+  addImportFlags(sub, options.import);
 }
 
 namespace {
 
 Result<MapSource> loadNavSource(const MapSourceOptions& options) {
-  for (const CLI::Option* fixed :
-       {options.downsampleOption, options.downsamplePolicyOption, options.robotRadiusOption, options.safetyOption})
+  std::vector<const CLI::Option*> fixedAtBake = {options.downsampleOption, options.downsamplePolicyOption,
+                                                 options.robotRadiusOption, options.safetyOption};
+  fixedAtBake.insert(fixedAtBake.end(), options.import.options.begin(), options.import.options.end());
+  for (const CLI::Option* fixed : fixedAtBake)
     if (fixed != nullptr && fixed->count() > 0)
       return Error{fixed->get_name() + " does not apply to the baked level '" + options.path +
                    "' (its cells and alert areas were fixed by sgrl bake); bake it again to change them"};
@@ -87,6 +91,7 @@ Result<MapSource> loadMapSource(const MapSourceOptions& options) {
     return Error{"map file '" + options.path + "' is a folder; expected a map file"};
 
   tools::ImportOptions importOptions;
+  if (Status flags = applyImportFlags(options.import, options.path, importOptions); !flags) return flags.error();
   importOptions.downsampleFactor = options.downsample;
   importOptions.downsamplePolicy = *policy;
   Result<tools::ImportedMap> imported = tools::importMap(options.path, importOptions);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "import/import_map.h"
+#include "import_flags.h"
 #include "sgrl/alert_areas.h"
 #include "sgrl/distance_map.h"
 #include "sgrl/nav_asset.h"
@@ -25,6 +26,7 @@ struct MapSourceOptions {
   std::string downsamplePolicy = "any";
   double robotRadius = AlertSettings{}.robotRadius;
   double safetyDistance = AlertSettings{}.safetyDistance;
+  ImportFlags import;  ///< --collision-layer, --collision-objects, --coverage
   /// The options that a .nav fixes at bake time (set by addMapSourceOptions; an error
   /// names any of them given with a .nav).
   CLI::Option* downsampleOption = nullptr;
@@ -33,7 +35,8 @@ struct MapSourceOptions {
   CLI::Option* safetyOption = nullptr;
 };
 
-/// Adds <map> (a map file or a .nav), --downsample, --downsample-policy, --robot-radius and --safety to `sub`.
+/// Adds <map> (a map file or a .nav), --downsample, --downsample-policy, --robot-radius, --safety and the
+/// Tiled flags of import_flags.h to `sub`.
 void addMapSourceOptions(CLI::App& sub, MapSourceOptions& options);
 
 /// A loaded map and the alert settings the options asked for.

@@ -56,7 +56,10 @@ int ellipseVertexCount(double semiAxisTiles) {
   if (!(semiAxisTiles > 0.0)) return kEllipseMinVertices;
   const double halfStep = std::acos(1.0 / (1.0 + kEllipseToleranceTiles / semiAxisTiles));
   const double needed = std::ceil(kPi / std::max(halfStep, 1e-12));
-  return static_cast<int>(std::clamp(needed, double{kEllipseMinVertices}, double{kEllipseMaxVertices}));
+  const int count = static_cast<int>(std::clamp(needed, double{kEllipseMinVertices}, double{kEllipseMaxVertices}));
+  // A multiple of 4: edges then touch the ellipse at its left, right, top and bottom, so the
+  // polygon's bounding box is the ellipse's and an ellipse snapped to tiles stays in them.
+  return (count + 3) / 4 * 4;
 }
 
 std::vector<PlanePoint> objectOutline(const TiledObject& object, const TiledObjectLayer& layer, double tileWidth,

@@ -23,7 +23,8 @@ constexpr int kEllipseMaxVertices = 4096;
 /// Coverage "any": areas at or below this (cell units) are rounding, not overlap.
 constexpr double kCoverageAreaEpsilon = 1e-9;
 
-/// Vertices of a circumscribed ellipse polygon with semi-axes (in tiles) up to `semiAxisTiles`.
+/// Vertices of a circumscribed ellipse polygon with semi-axes (in tiles) up to `semiAxisTiles`:
+/// a multiple of 4, so the polygon's bounding box is the ellipse's.
 int ellipseVertexCount(double semiAxisTiles);
 
 /// The object's outline in tile units (x right, y down; tile (c, r) is [c, c + 1) x [r, r + 1)),

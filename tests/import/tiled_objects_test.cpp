@@ -219,6 +219,20 @@ TEST(TiledObjects, Ellipse) {
       to::layer("walls", {to::ellipse("pond", "", 24, 24, 100, 60), to::ellipse("rock", "", 150, 90, 70, 30, 40),
                           to::ellipse("pebble", "", 40, 150, 9, 9)})};
   importAndCheck(map, "ellipse", {});
+  // Snapped to tiles (as Tiled's grid snapping draws them): no cell outside the box blocks,
+  // and the cells holding its leftmost, rightmost, top and bottom points do.
+  map.objectLayers = {to::layer("walls", {to::ellipse("snapped", "", 32, 48, 96, 64)})};  // tiles [2, 8) x [3, 7)
+  for (bool tmx : {false, true}) {
+    auto imported = importMap(writeMap(map, tmx, "ellipse_snapped"));
+    ASSERT_TRUE(imported.ok()) << imported.message();
+    for (int row = 0; row < map.height; ++row)
+      for (int column = 0; column < map.width; ++column)
+        if (column < 2 || column >= 8 || row < 3 || row >= 7) {
+          EXPECT_FALSE(imported->grid.blocked(column, map.height - 1 - row)) << column << ", " << row;
+        }
+    for (auto [column, row] : {std::pair{2, 4}, {2, 5}, {7, 4}, {7, 5}, {4, 3}, {5, 3}, {4, 6}, {5, 6}})
+      EXPECT_TRUE(imported->grid.blocked(column, map.height - 1 - row)) << column << ", " << row;
+  }
 }
 
 TEST(TiledObjects, MixedLayerFilteredByNameAndClassWithOffsetsAndNonSquareTiles) {
