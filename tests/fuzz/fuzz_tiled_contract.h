@@ -1,7 +1,8 @@
 #pragma once
 // The contract both Tiled map harnesses (JSON and TMX) check on one input: the map
-// reader under default options and under an absent collision layer, and the format's
-// tileset reader on the same bytes.
+// reader under default options, under an absent collision layer, and under an object
+// filter with coverage "half"; and the format's tileset reader on the same bytes. A grid
+// the reader returns is never all blocked or all free (that is an error instead).
 
 #include <cstdint>
 #include <string>
@@ -14,6 +15,13 @@
 
 namespace sgrl::fuzz {
 
+/// checkGrid, and neither every cell blocked nor every cell free.
+inline void checkTiledGrid(const Grid& grid) {
+  checkGrid(grid);
+  check(grid.blockedCount() > 0 && grid.blockedCount() < grid.cellCount(),
+        "a Tiled grid with every cell blocked or every cell free was returned instead of an error");
+}
+
 /// parseMap(text, source, options), parseTileset(text, source, collisionProperty) and
 /// declaredSize(text) -> {width, height} ({-1, -1} when the size is not declared or the
 /// map is infinite), read independently of the importer.
@@ -24,7 +32,7 @@ void checkTiledInput(std::string_view text, const std::string& mapSource, const 
   const auto result = parseMap(text, mapSource, sgrl::tools::ImportOptions{});
   checkOkOrNamedError(result, mapSource);
   if (result.ok()) {
-    checkGrid(*result);
+    checkTiledGrid(*result);
     const auto [width, height] = declaredSize(text);
     if (width >= 0)
       check(result->width() == width && result->height() == height, "grid size differs from the map's width/height");
@@ -36,9 +44,16 @@ void checkTiledInput(std::string_view text, const std::string& mapSource, const 
   const auto withLayer = parseMap(text, mapSource, named);
   checkOkOrNamedError(withLayer, mapSource);
   if (withLayer.ok()) {
-    checkGrid(*withLayer);
+    checkTiledGrid(*withLayer);
     check(text.find(kMissingLayer) != std::string_view::npos, "a collision layer absent from the text was found");
   }
+
+  sgrl::tools::ImportOptions objects;
+  objects.tiledCollisionObjects = {"wall", "rock"};
+  objects.tiledCoverage = sgrl::tools::TiledCoverage::Half;
+  const auto filtered = parseMap(text, mapSource, objects);
+  checkOkOrNamedError(filtered, mapSource);
+  if (filtered.ok()) checkTiledGrid(*filtered);
 
   const auto tileset = parseTileset(text, tilesetSource, "collision");
   checkOkOrNamedError(tileset, tilesetSource);

@@ -196,6 +196,17 @@ def tiled_json():
           json_map([json_layer()], tilesets=[{"firstgid": 1, "source": "missing.tsj"}]))
     write("tiled_json", "tileset-document.tsj", json.dumps(json_tileset()))
     write("tiled_json", "wrong-size-layer.tmj", json_map([json_layer(gids=GIDS[:-1])]))
+    objects = [{"id": 1, "name": "wall", "x": 0, "y": 0, "width": 30, "height": 12},
+               {"id": 2, "name": "", "type": "wall", "x": 4, "y": 18, "width": 10, "height": 4, "rotation": 35},
+               {"id": 3, "name": "rock", "x": 50, "y": 30, "polygon": [{"x": 0, "y": 0}, {"x": 6, "y": 2},
+                                                                      {"x": 2, "y": 5}, {"x": 3, "y": 2}]},
+               {"id": 4, "name": "pond", "x": 2, "y": 34, "width": 8, "height": 8, "ellipse": True},
+               {"id": 5, "name": "player", "x": 30, "y": 40, "point": True},
+               {"id": 6, "name": "path", "x": 0, "y": 0, "polyline": [{"x": 0, "y": 0}, {"x": 60, "y": 40}]}]
+    write("tiled_json", "object-layer.tmj", json_map([
+        json_layer("Ground", gids=[1] * 12),
+        {"type": "group", "name": "g", "offsetx": 2.5, "offsety": -1,
+         "layers": [{"type": "objectgroup", "name": "Collision", "offsetx": 1, "offsety": 0.5, "objects": objects}]}]))
 
 
 def tmx_tileset():
@@ -241,6 +252,16 @@ def tiled_tmx():
     write("tiled_tmx", "external-tileset.tmx", tmx_map(tmx_layer(), tileset='<tileset firstgid="1" source="missing.tsx"/>'))
     write("tiled_tmx", "tileset-document.tsx", '<?xml version="1.0"?>\n' + tmx_tileset().replace(' firstgid="1"', ""))
     write("tiled_tmx", "entities.tmx", tmx_map(tmx_layer("&lt;&#65;&amp;&gt;")))
+    write("tiled_tmx", "object-layer.tmx", tmx_map(
+        tmx_layer("Ground", gids=[1] * 12) +
+        '<group name="g" offsetx="2.5" offsety="-1"><objectgroup name="Walls" offsetx="1" offsety="0.5">'
+        '<object id="1" name="wall" x="0" y="0" width="30" height="12"/>'
+        '<object id="2" type="wall" x="4" y="18" width="10" height="4" rotation="35"/>'
+        '<object id="3" name="rock" x="50" y="30"><polygon points="0,0 6,2 2,5 3,2"/></object>'
+        '<object id="4" name="pond" x="2" y="34" width="8" height="8"><ellipse/></object>'
+        '<object id="5" name="player" x="30" y="40"><point/></object>'
+        '<object id="6" name="path" x="0" y="0"><polyline points="0,0 60,40"/></object>'
+        '</objectgroup></group>'))
 
 
 # --- Tiled layer data, raw (fuzz_tiled_data's input layout) ---------------------------
