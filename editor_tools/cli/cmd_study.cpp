@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.h"
+#include "import_flags.h"
 #include "train/course.h"
 #include "train/course_render.h"
 #include "train/office_map.h"
@@ -24,6 +25,7 @@ namespace {
 
 struct StudyCommandOptions {
   tools::TrainingOptions training;
+  ImportFlags import;  ///< --collision-layer, --collision-objects, --coverage (Tiled --map files)
   int trainings = 100;
   int jobs = 0;  // 0: hardware concurrency
   bool json = false;
@@ -71,6 +73,10 @@ int run(const StudyCommandOptions& options) {
   trainingOptions.mdp = "oa";
   Result<tools::ResolvedTraining> resolved = tools::resolveTrainingOptions(trainingOptions);
   if (!resolved) return badInput(resolved.message());
+  const std::string mapFile =
+      resolved->map.kind == tools::TrainingMapKind::Random ? resolved->map.describe() : resolved->map.path;
+  if (Status flags = applyImportFlags(options.import, mapFile, resolved->map.import); !flags)
+    return badInput(flags.message());
 
   const std::string officePath = options.training.office.empty() ? tools::findOfficeMap() : options.training.office;
   Result<Grid> office = tools::makeTrainingMap(tools::trainingMapChoice("office", officePath), 0);
@@ -177,6 +183,7 @@ const CommandRegistration reg{
       auto options = std::make_shared<StudyCommandOptions>();
       sub.add_option("--trainings", options->trainings, "Independent OA trainings, seeds 0..N-1")
           ->capture_default_str();
+      addImportFlags(sub, options->import);
       tools::addTrainingOptions(sub, options->training, false);
       sub.add_option("--jobs", options->jobs, "Worker threads (default: all cores)");
       sub.add_flag("--json", options->json, "Print the results as JSON");

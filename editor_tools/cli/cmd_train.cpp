@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.h"
+#include "import_flags.h"
 #include "train/course.h"
 #include "train/course_render.h"
 #include "train/office_map.h"
@@ -31,6 +32,7 @@ struct TrainCommandOptions {
   bool json = false;
   std::string coursePng;
   std::string saPolicy;
+  ImportFlags import;  ///< --collision-layer, --collision-objects, --coverage (Tiled --map files)
 };
 
 std::string fixed(double value, int digits) {
@@ -87,6 +89,10 @@ int renderCourse(const TrainCommandOptions& options, const tools::ResolvedTraini
 int run(const TrainCommandOptions& options) {
   Result<tools::ResolvedTraining> resolved = tools::resolveTrainingOptions(options.training);
   if (!resolved) return badInput(resolved.message());
+  const std::string mapFile =
+      resolved->map.kind == tools::TrainingMapKind::Random ? resolved->map.describe() : resolved->map.path;
+  if (Status flags = applyImportFlags(options.import, mapFile, resolved->map.import); !flags)
+    return badInput(flags.message());
   Result<std::vector<Grid>> map = tools::makeTrainingMaps(resolved->map, options.seed);
   if (!map) return badInput(map.message());
 
@@ -154,6 +160,7 @@ const CommandRegistration reg{
     "train", "Train an SA or OA policy with LSPI on random-policy samples (paper 3.4, conventions 8)",
     [](CLI::App& sub) -> CommandRun {
       auto options = std::make_shared<TrainCommandOptions>();
+      addImportFlags(sub, options->import);
       tools::addTrainingOptions(sub, options->training, true);
       sub.add_option("--seed", options->seed, "Seed of the samples (and of the random map)")->capture_default_str();
       sub.add_option("-o,--output", options->output, "Policy JSON file to write (replaced atomically)")->required();

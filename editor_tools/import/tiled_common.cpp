@@ -24,7 +24,7 @@ Status checkTiledBlockSize(std::int64_t x, std::int64_t y, std::int64_t width, s
   return Status::success();
 }
 
-Result<std::vector<std::uint32_t>> loadExternalTileset(const std::string& path, const std::string& property) {
+Result<TiledTilesetCollision> loadExternalTileset(const std::string& path, const std::string& property) {
   auto text = readWholeFile(path);
   if (!text) return text.error();
   const std::string extension = lowerExtension(path);
@@ -34,11 +34,12 @@ Result<std::vector<std::uint32_t>> loadExternalTileset(const std::string& path, 
                      "unknown tileset extension " + quoted(extension) + "; expected .tsj, .json or .tsx");
 }
 
-Status addTilesetCollisionGids(TiledMapData& map, std::int64_t firstGid, const std::vector<std::uint32_t>& localIds,
-                               const std::string& source, const std::string& where) {
+Status addTilesetCollision(TiledMapData& map, std::int64_t firstGid, const TiledTilesetCollision& tileset,
+                           const std::string& name, const std::string& source, const std::string& where) {
   if (firstGid < 1 || firstGid > kTiledGidMask)
     return importError(source, where, "firstgid " + std::to_string(firstGid) + " is not valid; expected 1 or more");
-  for (std::uint32_t id : localIds) {
+  if (tileset.hasShapes) map.tilesetsWithShapes.push_back(name);
+  for (std::uint32_t id : tileset.ids) {
     const std::int64_t gid = firstGid + id;
     if (gid > kTiledGidMask) return importError(source, where, "tile id " + std::to_string(id) + " is out of range");
     map.collisionGids.push_back(static_cast<std::uint32_t>(gid));
@@ -157,6 +158,16 @@ std::string describeChosen(const CollisionChoice& choice) {
   return "layer(s) " + quotedList(names);
 }
 
+// Shapes drawn in Tiled's collision editor are the usual way to mark solid tiles; say
+// that they were seen and are not read, rather than let the user wonder.
+std::string collisionEditorNote(const TiledMapData& map, const ImportOptions& options) {
+  if (map.tilesetsWithShapes.empty()) return "";
+  return " (tileset(s) " + quotedList(map.tilesetsWithShapes) +
+         " have shapes drawn in Tiled's collision editor, which are not read yet; give those tiles the bool "
+         "property '" +
+         options.tiledCollisionProperty + "' = true instead)";
+}
+
 template <class Pick>
 void pickLayers(const TiledMapData& map, CollisionChoice& choice, Pick&& pick) {
   for (const auto& layer : map.layers)
@@ -192,9 +203,9 @@ Result<CollisionChoice> chooseCollision(const TiledMapData& map, const ImportOpt
     choice.what = "tileset tiles with property '" + options.tiledCollisionProperty + "'";
   }
   if (!found() && !choice.onlyCollisionTiles)
-    return importError(
-        source, "collision",
-        "nothing marks which cells are blocked (" + layerInventory(map) + "); " + howToMarkCollision(options));
+    return importError(source, "collision",
+                       "nothing marks which cells are blocked (" + layerInventory(map) + "); " +
+                           howToMarkCollision(options) + collisionEditorNote(map, options));
   if (!options.tiledCollisionObjects.empty() && choice.objects.empty())
     return importError(source, "collision objects",
                        "--collision-objects " + quotedList(options.tiledCollisionObjects) +
@@ -261,7 +272,8 @@ Result<Grid> buildTiledGrid(TiledMapData map, const ImportOptions& options, cons
     return importError(source, "collision",
                        choice->what + (blocked == 0 ? " leave every cell free" : " block every cell") + " (" +
                            std::to_string(blocked) + " of " + std::to_string(cells) + " cells blocked; " +
-                           layerInventory(map) + "); " + howToMarkCollision(options));
+                           layerInventory(map) + "); " + howToMarkCollision(options) +
+                           collisionEditorNote(map, options));
   return grid;
 }
 

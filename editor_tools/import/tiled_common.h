@@ -63,9 +63,10 @@ struct TiledMapData {
   std::int64_t width = 0, height = 0;          ///< map size in tiles (finite maps)
   std::int64_t tileWidth = 0, tileHeight = 0;  ///< pixels per tile (0 when absent); objects need them
   bool infinite = false;
-  std::vector<TiledTileLayer> layers;          ///< tile layers in document order, groups flattened
-  std::vector<TiledObjectLayer> objectLayers;  ///< object layers in document order, groups flattened
-  std::vector<std::uint32_t> collisionGids;    ///< GIDs of tileset tiles with <property> = true (sorted)
+  std::vector<TiledTileLayer> layers;           ///< tile layers in document order, groups flattened
+  std::vector<TiledObjectLayer> objectLayers;   ///< object layers in document order, groups flattened
+  std::vector<std::uint32_t> collisionGids;     ///< GIDs of tileset tiles with <property> = true (sorted)
+  std::vector<std::string> tilesetsWithShapes;  ///< tilesets with collision-editor shapes (not read yet)
 };
 
 /// How a layer's data is stored.
@@ -84,19 +85,27 @@ Result<std::vector<std::uint32_t>> decodeTiledData(std::string_view text, const 
 Status checkTiledBlockSize(std::int64_t x, std::int64_t y, std::int64_t width, std::int64_t height,
                            const std::string& source, const std::string& where);
 
-/// Tile ids (local to the tileset) whose bool property `property` is true, read
-/// from an external tileset file (.tsj/.json or .tsx by extension).
-Result<std::vector<std::uint32_t>> loadExternalTileset(const std::string& path, const std::string& property);
+/// What a tileset says about collision.
+struct TiledTilesetCollision {
+  std::vector<std::uint32_t> ids;  ///< local tile ids whose bool property is true
+  /// Some tile has shapes drawn in Tiled's collision editor (an objectgroup), which are not
+  /// read yet: named in the error when nothing marks collision.
+  bool hasShapes = false;
+};
 
-/// Implemented by the JSON / TMX importers: collision tile ids of a tileset document.
-Result<std::vector<std::uint32_t>> parseJsonTilesetText(std::string_view text, const std::string& path,
-                                                        const std::string& property);
-Result<std::vector<std::uint32_t>> parseTsxTilesetText(std::string_view text, const std::string& path,
-                                                       const std::string& property);
+/// The collision of an external tileset file (.tsj/.json or .tsx by extension).
+Result<TiledTilesetCollision> loadExternalTileset(const std::string& path, const std::string& property);
 
-/// Adds firstgid + id for every local id to map.collisionGids (checking for overflow).
-Status addTilesetCollisionGids(TiledMapData& map, std::int64_t firstGid, const std::vector<std::uint32_t>& localIds,
-                               const std::string& source, const std::string& where);
+/// Implemented by the JSON / TMX importers: the collision of a tileset document.
+Result<TiledTilesetCollision> parseJsonTilesetText(std::string_view text, const std::string& path,
+                                                   const std::string& property);
+Result<TiledTilesetCollision> parseTsxTilesetText(std::string_view text, const std::string& path,
+                                                  const std::string& property);
+
+/// Adds firstgid + id for every local id to map.collisionGids (checking for overflow), and
+/// `name` to map.tilesetsWithShapes when the tileset has collision-editor shapes.
+Status addTilesetCollision(TiledMapData& map, std::int64_t firstGid, const TiledTilesetCollision& tileset,
+                           const std::string& name, const std::string& source, const std::string& where);
 
 /// Applies the collision rule and builds the grid (row 0 = bottom tile row).
 Result<Grid> buildTiledGrid(TiledMapData map, const ImportOptions& options, const std::string& source);

@@ -71,10 +71,11 @@ bool hasTrueProperty(const json& owner, const std::string& property) {
   return false;
 }
 
-Result<std::vector<std::uint32_t>> collisionTileIds(const json& tileset, const std::string& property,
-                                                    const std::string& source, const std::string& where) {
+Result<detail::TiledTilesetCollision> collisionTileIds(const json& tileset, const std::string& property,
+                                                       const std::string& source, const std::string& where) {
   if (!tileset.is_object()) return importError(source, where, "expected a tileset object");
-  std::vector<std::uint32_t> ids;
+  detail::TiledTilesetCollision collision;
+  std::vector<std::uint32_t>& ids = collision.ids;
   if (const auto tiles = tileset.find("tiles"); tiles != tileset.end()) {
     if (!tiles->is_array()) return importError(source, where + ", field 'tiles'", "expected an array");
     for (std::size_t i = 0; i < tiles->size(); ++i) {
@@ -86,6 +87,10 @@ Result<std::vector<std::uint32_t>> collisionTileIds(const json& tileset, const s
       if (*id < 0 || *id > detail::kTiledGidMask)
         return importError(source, tileWhere + ", field 'id'", "is out of range");
       if (hasTrueProperty(tile, property)) ids.push_back(static_cast<std::uint32_t>(*id));
+      if (const auto shapes = tile.find("objectgroup"); shapes != tile.end() && shapes->is_object()) {
+        const auto objects = shapes->find("objects");
+        collision.hasShapes |= objects != shapes->end() && objects->is_array() && !objects->empty();
+      }
     }
   }
   if (const auto old = tileset.find("tileproperties"); old != tileset.end() && old->is_object()) {
@@ -98,7 +103,7 @@ Result<std::vector<std::uint32_t>> collisionTileIds(const json& tileset, const s
         ids.push_back(static_cast<std::uint32_t>(*id));
     }
   }
-  return ids;
+  return collision;
 }
 
 Status readTilesets(const json& root, detail::TiledMapData& map, const std::string& path, const std::string& property) {
@@ -113,15 +118,20 @@ Status readTilesets(const json& root, detail::TiledMapData& map, const std::stri
     if (!firstGid) return firstGid.error();
     auto sourceFile = optionalString(tileset, "source", path, where);
     if (!sourceFile) return sourceFile.error();
-    Result<std::vector<std::uint32_t>> ids = std::vector<std::uint32_t>{};
+    Result<detail::TiledTilesetCollision> collision = detail::TiledTilesetCollision{};
+    std::string name = *sourceFile;
     if (!sourceFile->empty()) {
-      ids = detail::loadExternalTileset(detail::resolveRelative(detail::parentFolder(path), *sourceFile), property);
-      if (!ids) return importError(path, where + ", field 'source'", "external tileset failed: " + ids.message());
+      collision =
+          detail::loadExternalTileset(detail::resolveRelative(detail::parentFolder(path), *sourceFile), property);
+      if (!collision)
+        return importError(path, where + ", field 'source'", "external tileset failed: " + collision.message());
     } else {
-      ids = collisionTileIds(tileset, property, path, where);
-      if (!ids) return ids.error();
+      collision = collisionTileIds(tileset, property, path, where);
+      if (!collision) return collision.error();
+      auto ownName = optionalString(tileset, "name", path, where);
+      name = ownName && !ownName->empty() ? *ownName : where;
     }
-    if (Status added = detail::addTilesetCollisionGids(map, *firstGid, *ids, path, where); !added) return added;
+    if (Status added = detail::addTilesetCollision(map, *firstGid, *collision, name, path, where); !added) return added;
   }
   return Status::success();
 }
@@ -212,6 +222,18 @@ Status readTileLayer(const json& layer, bool inheritedProperty, detail::TiledMap
   return Status::success();
 }
 
+// A layer's or group's offsetx/offsety (pixels, 0 when absent) added to the inherited offset.
+Status addOffset(const json& layer, const std::string& source, const std::string& where, double& offsetX,
+                 double& offsetY) {
+  auto x = optionalReal(layer, "offsetx", source, where);
+  if (!x) return x.error();
+  auto y = optionalReal(layer, "offsety", source, where);
+  if (!y) return y.error();
+  offsetX += *x;
+  offsetY += *y;
+  return Status::success();
+}
+
 Result<std::vector<std::pair<double, double>>> readPoints(const json& list, const std::string& source,
                                                           const std::string& where) {
   if (!list.is_array()) return importError(source, where, "expected an array of {x, y} points");
@@ -287,12 +309,9 @@ Status readObjectLayer(const json& layer, bool inheritedProperty, double offsetX
   objects.name = *name;
   const std::string named = where + " '" + objects.name + "'";
   objects.hasCollisionProperty = inheritedProperty || hasTrueProperty(layer, property);
-  auto ownX = optionalReal(layer, "offsetx", source, named);
-  if (!ownX) return ownX.error();
-  auto ownY = optionalReal(layer, "offsety", source, named);
-  if (!ownY) return ownY.error();
-  objects.offsetX = offsetX + *ownX;
-  objects.offsetY = offsetY + *ownY;
+  objects.offsetX = offsetX;
+  objects.offsetY = offsetY;
+  if (Status ok = addOffset(layer, source, named, objects.offsetX, objects.offsetY); !ok) return ok;
   if (const auto list = layer.find("objects"); list != layer.end()) {
     if (!list->is_array()) return importError(source, named + ", field 'objects'", "expected an array");
     for (std::size_t i = 0; i < list->size(); ++i) {
@@ -323,12 +342,9 @@ Status readLayers(const json& owner, bool inheritedProperty, double offsetX, dou
       if (Status ok = readTileLayer(layer, inheritedProperty, map, source, layerWhere, property); !ok) return ok;
     } else if (*type == "group") {
       const bool groupProperty = inheritedProperty || hasTrueProperty(layer, property);
-      auto groupX = optionalReal(layer, "offsetx", source, layerWhere);
-      if (!groupX) return groupX.error();
-      auto groupY = optionalReal(layer, "offsety", source, layerWhere);
-      if (!groupY) return groupY.error();
-      if (Status ok = readLayers(layer, groupProperty, offsetX + *groupX, offsetY + *groupY, map, source, layerWhere,
-                                 property, depth + 1);
+      double groupX = offsetX, groupY = offsetY;
+      if (Status ok = addOffset(layer, source, layerWhere, groupX, groupY); !ok) return ok;
+      if (Status ok = readLayers(layer, groupProperty, groupX, groupY, map, source, layerWhere, property, depth + 1);
           !ok)
         return ok;
     } else if (*type == "objectgroup") {
@@ -404,8 +420,8 @@ Result<Grid> parseTiledJson(std::string_view text, const std::string& path, cons
 
 namespace detail {
 
-Result<std::vector<std::uint32_t>> parseJsonTilesetText(std::string_view text, const std::string& path,
-                                                        const std::string& property) {
+Result<TiledTilesetCollision> parseJsonTilesetText(std::string_view text, const std::string& path,
+                                                   const std::string& property) {
   try {
     auto parsed = parseJson(text, path);
     if (!parsed) return parsed.error();

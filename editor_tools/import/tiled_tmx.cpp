@@ -63,17 +63,19 @@ bool hasTrueProperty(const XMLElement& owner, const std::string& property) {
   return false;
 }
 
-Result<std::vector<std::uint32_t>> collisionTileIds(const XMLElement& tileset, const std::string& property,
-                                                    const std::string& source) {
-  std::vector<std::uint32_t> ids;
+Result<detail::TiledTilesetCollision> collisionTileIds(const XMLElement& tileset, const std::string& property,
+                                                       const std::string& source) {
+  detail::TiledTilesetCollision collision;
   for (const XMLElement* tile = tileset.FirstChildElement("tile"); tile; tile = tile->NextSiblingElement("tile")) {
     auto id = intAttribute(*tile, "id", source);
     if (!id) return id.error();
     if (*id < 0 || *id > detail::kTiledGidMask)
       return importError(source, at(*tile) + ", attribute 'id'", "is out of range; expected 0 or more");
-    if (hasTrueProperty(*tile, property)) ids.push_back(static_cast<std::uint32_t>(*id));
+    if (hasTrueProperty(*tile, property)) collision.ids.push_back(static_cast<std::uint32_t>(*id));
+    const XMLElement* shapes = tile->FirstChildElement("objectgroup");
+    collision.hasShapes |= shapes != nullptr && shapes->FirstChildElement("object") != nullptr;
   }
-  return ids;
+  return collision;
 }
 
 Status readTileset(const XMLElement& tileset, detail::TiledMapData& map, const std::string& path,
@@ -81,16 +83,19 @@ Status readTileset(const XMLElement& tileset, detail::TiledMapData& map, const s
   auto firstGid = intAttribute(tileset, "firstgid", path);
   if (!firstGid) return firstGid.error();
   const std::string sourceFile = stringAttribute(tileset, "source");
-  Result<std::vector<std::uint32_t>> ids = std::vector<std::uint32_t>{};
+  Result<detail::TiledTilesetCollision> collision = detail::TiledTilesetCollision{};
+  std::string name = sourceFile;
   if (!sourceFile.empty()) {
-    ids = detail::loadExternalTileset(detail::resolveRelative(detail::parentFolder(path), sourceFile), property);
-    if (!ids)
-      return importError(path, at(tileset) + ", attribute 'source'", "external tileset failed: " + ids.message());
+    collision = detail::loadExternalTileset(detail::resolveRelative(detail::parentFolder(path), sourceFile), property);
+    if (!collision)
+      return importError(path, at(tileset) + ", attribute 'source'", "external tileset failed: " + collision.message());
   } else {
-    ids = collisionTileIds(tileset, property, path);
-    if (!ids) return ids.error();
+    collision = collisionTileIds(tileset, property, path);
+    if (!collision) return collision.error();
+    name = stringAttribute(tileset, "name");
+    if (name.empty()) name = at(tileset);
   }
-  return detail::addTilesetCollisionGids(map, *firstGid, *ids, path, at(tileset));
+  return detail::addTilesetCollision(map, *firstGid, *collision, name, path, at(tileset));
 }
 
 // Tiles of one finite <data> or one <chunk>: encoded text or <tile gid=".."/> children.
@@ -165,6 +170,17 @@ Status readTileLayer(const XMLElement& layer, bool inheritedProperty, detail::Ti
   return Status::success();
 }
 
+// A layer's or group's offsetx/offsety (pixels, 0 when absent) added to the inherited offset.
+Status addOffset(const XMLElement& layer, const std::string& source, double& offsetX, double& offsetY) {
+  auto x = realAttribute(layer, "offsetx", source);
+  if (!x) return x.error();
+  auto y = realAttribute(layer, "offsety", source);
+  if (!y) return y.error();
+  offsetX += *x;
+  offsetY += *y;
+  return Status::success();
+}
+
 // "x,y x,y ..." of <polygon>/<polyline>.
 Result<std::vector<std::pair<double, double>>> readPoints(const XMLElement& element, const std::string& source) {
   std::vector<std::pair<double, double>> points;
@@ -231,12 +247,9 @@ Status readObjectLayer(const XMLElement& layer, bool inheritedProperty, double o
   detail::TiledObjectLayer objects;
   objects.name = stringAttribute(layer, "name");
   objects.hasCollisionProperty = inheritedProperty || hasTrueProperty(layer, property);
-  auto ownX = realAttribute(layer, "offsetx", source);
-  if (!ownX) return ownX.error();
-  auto ownY = realAttribute(layer, "offsety", source);
-  if (!ownY) return ownY.error();
-  objects.offsetX = offsetX + *ownX;
-  objects.offsetY = offsetY + *ownY;
+  objects.offsetX = offsetX;
+  objects.offsetY = offsetY;
+  if (Status ok = addOffset(layer, source, objects.offsetX, objects.offsetY); !ok) return ok;
   for (const XMLElement* element = layer.FirstChildElement("object"); element;
        element = element->NextSiblingElement("object")) {
     auto object = readObject(*element, source);
@@ -259,13 +272,9 @@ Status readLayers(const XMLElement& owner, bool inheritedProperty, double offset
         return ok;
     } else if (std::strcmp(child->Name(), "group") == 0) {
       const bool groupProperty = inheritedProperty || hasTrueProperty(*child, property);
-      auto groupX = realAttribute(*child, "offsetx", source);
-      if (!groupX) return groupX.error();
-      auto groupY = realAttribute(*child, "offsety", source);
-      if (!groupY) return groupY.error();
-      if (Status ok =
-              readLayers(*child, groupProperty, offsetX + *groupX, offsetY + *groupY, map, source, property, depth + 1);
-          !ok)
+      double groupX = offsetX, groupY = offsetY;
+      if (Status ok = addOffset(*child, source, groupX, groupY); !ok) return ok;
+      if (Status ok = readLayers(*child, groupProperty, groupX, groupY, map, source, property, depth + 1); !ok)
         return ok;
     }
   }
@@ -321,8 +330,8 @@ Result<Grid> parseTiledTmx(std::string_view text, const std::string& path, const
 
 namespace detail {
 
-Result<std::vector<std::uint32_t>> parseTsxTilesetText(std::string_view text, const std::string& path,
-                                                       const std::string& property) {
+Result<TiledTilesetCollision> parseTsxTilesetText(std::string_view text, const std::string& path,
+                                                  const std::string& property) {
   tinyxml2::XMLDocument document;
   if (Status ok = parseXml(document, text, path); !ok) return ok.error();
   const XMLElement* root = document.RootElement();

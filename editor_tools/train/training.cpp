@@ -46,7 +46,7 @@ TrainingMapChoice trainingMapChoice(const std::string& name, const std::string& 
 
 Result<Grid> makeTrainingMap(const TrainingMapChoice& choice, std::uint64_t seed) {
   if (choice.kind == TrainingMapKind::Random) return randomObstacleMap(choice.random, deriveSeed(seed, 1));
-  Result<ImportedMap> imported = importMap(choice.path);
+  Result<ImportedMap> imported = importMap(choice.path, choice.import);
   if (!imported) return Error{imported.message()};
   return std::move(imported->grid);
 }

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "import/import_map.h"
 #include "sgrl/grid.h"
 #include "sgrl/mdp.h"
 #include "sgrl/policy.h"
@@ -35,6 +36,7 @@ struct TrainingMapChoice {
   std::string path;          ///< Office: the office map file; File: the map file
   RandomMapSettings random;  ///< Random: 50 x 50, 5 %
   int randomMapCount = 1;    ///< Random: maps per training (episodes cycle through them), >= 1
+  ImportOptions import;      ///< Office / File: how the file is imported (Tiled collision flags)
   /// "office", "random" or the file path (written into policy files).
   std::string describe() const;
 };

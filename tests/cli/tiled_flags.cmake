@@ -76,4 +76,10 @@ expect_success(bake "${TMX_MAP}" -o "${WORK_DIR}/shooter.nav" --quiet ${WALLS} -
 expect_success(path "${WORK_DIR}/shooter.nav" --from 2.5,5.5 --to 17.5,5.5)
 expect_bad_input("--collision-layer does not apply to the baked level" path "${WORK_DIR}/shooter.nav"
                  --from 2.5,5.5 --to 17.5,5.5 --collision-layer Obstacles)
+# Training on a map file takes the same flags; they make no sense for a random map.
+expect_bad_input("nothing marks which cells are blocked" train --mdp oa --map "${JSON_MAP}" --samples 200
+                 -o "${WORK_DIR}/p.json" --quiet)
+expect_success(train --mdp oa --map "${TMX_MAP}" --samples 200 -o "${WORK_DIR}/p.json" --quiet ${WALLS})
+expect_bad_input("--coverage applies to Tiled maps (.tmj, .json, .tmx) only; 'random' is not one" study
+                 --trainings 1 --map random --coverage half --quiet)
 message(STATUS "tiled flags: layers listed, walls as drawn in .tmj and .tmx, bad values named")

@@ -58,7 +58,7 @@ void checkTiledInput(std::string_view text, const std::string& mapSource, const 
   const auto tileset = parseTileset(text, tilesetSource, "collision");
   checkOkOrNamedError(tileset, tilesetSource);
   if (tileset.ok())
-    for (std::uint32_t id : *tileset)
+    for (std::uint32_t id : tileset->ids)
       check(id <= sgrl::tools::detail::kTiledGidMask, "tileset tile id exceeds the GID mask");
 }
 

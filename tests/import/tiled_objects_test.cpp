@@ -282,3 +282,33 @@ TEST(TiledObjects, FilterErrorsNameWhatIsThere) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(TiledObjects, CollisionEditorShapesAreNamedAsNotReadYet) {
+  // The usual way Tiled users mark solid tiles: shapes on the tileset's tiles. Not read yet,
+  // so nothing marks collision; the error says the shapes were seen and what to do instead.
+  const std::string dir = sgrl::test::scratchDir("tiled_objects_collision_editor");
+  const std::string json = R"({"type":"map","orientation":"orthogonal","width":2,"height":1,"tilewidth":16,
+    "tileheight":16,"tilesets":[{"firstgid":1,"name":"forest","tiles":[{"id":0,"objectgroup":{"type":"objectgroup",
+    "objects":[{"id":1,"x":0,"y":0,"width":16,"height":8}]}}]}],
+    "layers":[{"type":"tilelayer","name":"Ground","width":2,"height":1,"data":[1,2]}]})";
+  const std::string tsx = R"(<?xml version="1.0"?><tileset name="dungeon" tilewidth="16" tileheight="16" tilecount="2">
+    <tile id="1"><objectgroup><object id="1" x="0" y="0" width="16" height="16"/></objectgroup></tile></tileset>)";
+  const std::string tmx = R"(<?xml version="1.0"?><map orientation="orthogonal" width="2" height="1" tilewidth="16"
+    tileheight="16"><tileset firstgid="1" source="dungeon.tsx"/>
+    <layer name="Ground" width="2" height="1"><data encoding="csv">1,2</data></layer></map>)";
+  to::writeFile(dir + "/forest.tmj", json);
+  to::writeFile(dir + "/dungeon.tsx", tsx);
+  to::writeFile(dir + "/dungeon.tmx", tmx);
+  for (const auto& [file, tileset] : {std::pair{"forest.tmj", "'forest'"}, {"dungeon.tmx", "'dungeon.tsx'"}}) {
+    auto imported = importMap(dir + "/" + file);
+    ASSERT_FALSE(imported.ok()) << file;
+    const std::string expected =
+        std::string("tileset(s) ") + tileset + " have shapes drawn in Tiled's collision editor";
+    EXPECT_NE(imported.message().find(expected), std::string::npos) << imported.message();
+    EXPECT_NE(imported.message().find("nothing marks which cells are blocked"), std::string::npos);
+  }
+}
+
+}  // namespace
