@@ -38,6 +38,17 @@ Result<std::string> optionalString(const json& object, const char* key, const st
   return it->get<std::string>();
 }
 
+// A number that may be absent (then `fallback`), integer or real.
+Result<double> optionalReal(const json& object, const char* key, const std::string& source, const std::string& where,
+                            double fallback = 0.0) {
+  const auto it = object.find(key);
+  if (it == object.end() || it->is_null()) return fallback;
+  if (!it->is_number())
+    return importError(source, where + ", field '" + key + "'",
+                       "is " + std::string(it->type_name()) + "; expected a number");
+  return it->get<double>();
+}
+
 bool truthyJson(const json& value) {
   if (value.is_boolean()) return value.get<bool>();
   if (value.is_string()) return detail::tiledTruthy(value.get<std::string>());
@@ -60,10 +71,11 @@ bool hasTrueProperty(const json& owner, const std::string& property) {
   return false;
 }
 
-Result<std::vector<std::uint32_t>> collisionTileIds(const json& tileset, const std::string& property,
-                                                    const std::string& source, const std::string& where) {
+Result<detail::TiledTilesetCollision> collisionTileIds(const json& tileset, const std::string& property,
+                                                       const std::string& source, const std::string& where) {
   if (!tileset.is_object()) return importError(source, where, "expected a tileset object");
-  std::vector<std::uint32_t> ids;
+  detail::TiledTilesetCollision collision;
+  std::vector<std::uint32_t>& ids = collision.ids;
   if (const auto tiles = tileset.find("tiles"); tiles != tileset.end()) {
     if (!tiles->is_array()) return importError(source, where + ", field 'tiles'", "expected an array");
     for (std::size_t i = 0; i < tiles->size(); ++i) {
@@ -75,6 +87,10 @@ Result<std::vector<std::uint32_t>> collisionTileIds(const json& tileset, const s
       if (*id < 0 || *id > detail::kTiledGidMask)
         return importError(source, tileWhere + ", field 'id'", "is out of range");
       if (hasTrueProperty(tile, property)) ids.push_back(static_cast<std::uint32_t>(*id));
+      if (const auto shapes = tile.find("objectgroup"); shapes != tile.end() && shapes->is_object()) {
+        const auto objects = shapes->find("objects");
+        collision.hasShapes |= objects != shapes->end() && objects->is_array() && !objects->empty();
+      }
     }
   }
   if (const auto old = tileset.find("tileproperties"); old != tileset.end() && old->is_object()) {
@@ -87,7 +103,7 @@ Result<std::vector<std::uint32_t>> collisionTileIds(const json& tileset, const s
         ids.push_back(static_cast<std::uint32_t>(*id));
     }
   }
-  return ids;
+  return collision;
 }
 
 Status readTilesets(const json& root, detail::TiledMapData& map, const std::string& path, const std::string& property) {
@@ -102,15 +118,20 @@ Status readTilesets(const json& root, detail::TiledMapData& map, const std::stri
     if (!firstGid) return firstGid.error();
     auto sourceFile = optionalString(tileset, "source", path, where);
     if (!sourceFile) return sourceFile.error();
-    Result<std::vector<std::uint32_t>> ids = std::vector<std::uint32_t>{};
+    Result<detail::TiledTilesetCollision> collision = detail::TiledTilesetCollision{};
+    std::string name = *sourceFile;
     if (!sourceFile->empty()) {
-      ids = detail::loadExternalTileset(detail::resolveRelative(detail::parentFolder(path), *sourceFile), property);
-      if (!ids) return importError(path, where + ", field 'source'", "external tileset failed: " + ids.message());
+      collision =
+          detail::loadExternalTileset(detail::resolveRelative(detail::parentFolder(path), *sourceFile), property);
+      if (!collision)
+        return importError(path, where + ", field 'source'", "external tileset failed: " + collision.message());
     } else {
-      ids = collisionTileIds(tileset, property, path, where);
-      if (!ids) return ids.error();
+      collision = collisionTileIds(tileset, property, path, where);
+      if (!collision) return collision.error();
+      auto ownName = optionalString(tileset, "name", path, where);
+      name = ownName && !ownName->empty() ? *ownName : where;
     }
-    if (Status added = detail::addTilesetCollisionGids(map, *firstGid, *ids, path, where); !added) return added;
+    if (Status added = detail::addTilesetCollision(map, *firstGid, *collision, name, path, where); !added) return added;
   }
   return Status::success();
 }
@@ -201,8 +222,111 @@ Status readTileLayer(const json& layer, bool inheritedProperty, detail::TiledMap
   return Status::success();
 }
 
-Status readLayers(const json& owner, bool inheritedProperty, detail::TiledMapData& map, const std::string& source,
-                  const std::string& where, const std::string& property, int depth) {
+// A layer's or group's offsetx/offsety (pixels, 0 when absent) added to the inherited offset.
+Status addOffset(const json& layer, const std::string& source, const std::string& where, double& offsetX,
+                 double& offsetY) {
+  auto x = optionalReal(layer, "offsetx", source, where);
+  if (!x) return x.error();
+  auto y = optionalReal(layer, "offsety", source, where);
+  if (!y) return y.error();
+  offsetX += *x;
+  offsetY += *y;
+  return Status::success();
+}
+
+Result<std::vector<std::pair<double, double>>> readPoints(const json& list, const std::string& source,
+                                                          const std::string& where) {
+  if (!list.is_array()) return importError(source, where, "expected an array of {x, y} points");
+  std::vector<std::pair<double, double>> points;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string pointWhere = where + "[" + std::to_string(i) + "]";
+    if (!list[i].is_object()) return importError(source, pointWhere, "expected an {x, y} point");
+    auto x = optionalReal(list[i], "x", source, pointWhere);
+    if (!x) return x.error();
+    auto y = optionalReal(list[i], "y", source, pointWhere);
+    if (!y) return y.error();
+    points.push_back({*x, *y});
+  }
+  return points;
+}
+
+Result<detail::TiledObject> readObject(const json& entry, const std::string& source, const std::string& where) {
+  if (!entry.is_object()) return importError(source, where, "expected an object");
+  detail::TiledObject object;
+  if (entry.contains("id")) {
+    auto id = intField(entry, "id", source, where);
+    if (!id) return id.error();
+    object.id = *id;
+  }
+  auto name = optionalString(entry, "name", source, where);
+  if (!name) return name.error();
+  object.name = *name;
+  for (const char* key : {"type", "class"}) {  // "class" in Tiled 1.9, "type" before and after
+    auto className = optionalString(entry, key, source, where);
+    if (!className) return className.error();
+    if (!className->empty()) object.className = *className;
+  }
+  auto templateFile = optionalString(entry, "template", source, where);
+  if (!templateFile) return templateFile.error();
+  object.templateFile = *templateFile;
+  for (auto [key, target] : {std::pair{"x", &object.x},
+                             {"y", &object.y},
+                             {"width", &object.width},
+                             {"height", &object.height},
+                             {"rotation", &object.rotation}}) {
+    auto value = optionalReal(entry, key, source, where);
+    if (!value) return value.error();
+    *target = *value;
+  }
+  const auto flag = [&](const char* key) {
+    return entry.contains(key) && entry[key].is_boolean() && entry[key].get<bool>();
+  };
+  if (flag("ellipse")) {
+    object.shape = detail::TiledShape::Ellipse;
+  } else if (flag("point")) {
+    object.shape = detail::TiledShape::Point;
+  } else if (entry.contains("polygon") || entry.contains("polyline")) {
+    const bool closed = entry.contains("polygon");
+    object.shape = closed ? detail::TiledShape::Polygon : detail::TiledShape::Polyline;
+    auto points = readPoints(entry[closed ? "polygon" : "polyline"], source,
+                             where + ", field '" + (closed ? "polygon" : "polyline") + "'");
+    if (!points) return points.error();
+    object.points = std::move(*points);
+  } else if (entry.contains("text")) {
+    object.shape = detail::TiledShape::Text;
+  } else if (entry.contains("gid")) {
+    object.shape = detail::TiledShape::Tile;
+  }
+  return object;
+}
+
+Status readObjectLayer(const json& layer, bool inheritedProperty, double offsetX, double offsetY,
+                       detail::TiledMapData& map, const std::string& source, const std::string& where,
+                       const std::string& property) {
+  detail::TiledObjectLayer objects;
+  auto name = optionalString(layer, "name", source, where);
+  if (!name) return name.error();
+  objects.name = *name;
+  const std::string named = where + " '" + objects.name + "'";
+  objects.hasCollisionProperty = inheritedProperty || hasTrueProperty(layer, property);
+  objects.offsetX = offsetX;
+  objects.offsetY = offsetY;
+  if (Status ok = addOffset(layer, source, named, objects.offsetX, objects.offsetY); !ok) return ok;
+  if (const auto list = layer.find("objects"); list != layer.end()) {
+    if (!list->is_array()) return importError(source, named + ", field 'objects'", "expected an array");
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      auto object = readObject((*list)[i], source, named + ", objects[" + std::to_string(i) + "]");
+      if (!object) return object.error();
+      objects.objects.push_back(std::move(*object));
+    }
+  }
+  map.objectLayers.push_back(std::move(objects));
+  return Status::success();
+}
+
+// Groups pass their collision property and their pixel offset on to the layers inside.
+Status readLayers(const json& owner, bool inheritedProperty, double offsetX, double offsetY, detail::TiledMapData& map,
+                  const std::string& source, const std::string& where, const std::string& property, int depth) {
   const auto layers = owner.find("layers");
   if (layers == owner.end() || !layers->is_array())
     return importError(source, where.empty() ? "field 'layers'" : where + ", field 'layers'",
@@ -218,8 +342,16 @@ Status readLayers(const json& owner, bool inheritedProperty, detail::TiledMapDat
       if (Status ok = readTileLayer(layer, inheritedProperty, map, source, layerWhere, property); !ok) return ok;
     } else if (*type == "group") {
       const bool groupProperty = inheritedProperty || hasTrueProperty(layer, property);
-      if (Status ok = readLayers(layer, groupProperty, map, source, layerWhere, property, depth + 1); !ok) return ok;
-    } else if (*type != "objectgroup" && *type != "imagelayer") {
+      double groupX = offsetX, groupY = offsetY;
+      if (Status ok = addOffset(layer, source, layerWhere, groupX, groupY); !ok) return ok;
+      if (Status ok = readLayers(layer, groupProperty, groupX, groupY, map, source, layerWhere, property, depth + 1);
+          !ok)
+        return ok;
+    } else if (*type == "objectgroup") {
+      if (Status ok = readObjectLayer(layer, inheritedProperty, offsetX, offsetY, map, source, layerWhere, property);
+          !ok)
+        return ok;
+    } else if (*type != "imagelayer") {
       return importError(
           source, layerWhere + ", field 'type'",
           detail::quoted(*type) + " is not a layer type; expected tilelayer, group, objectgroup or imagelayer");
@@ -265,7 +397,14 @@ Result<Grid> parseJsonMap(std::string_view text, const std::string& path, const 
     map.height = *height;
   }
   if (Status ok = readTilesets(root, map, path, options.tiledCollisionProperty); !ok) return ok.error();
-  if (Status ok = readLayers(root, false, map, path, "", options.tiledCollisionProperty, 0); !ok) return ok.error();
+  for (auto [key, target] : {std::pair{"tilewidth", &map.tileWidth}, {"tileheight", &map.tileHeight}})
+    if (root.contains(key)) {
+      auto value = intField(root, key, path, "map");
+      if (!value) return value.error();
+      *target = *value;
+    }
+  if (Status ok = readLayers(root, false, 0.0, 0.0, map, path, "", options.tiledCollisionProperty, 0); !ok)
+    return ok.error();
   return detail::buildTiledGrid(std::move(map), options, path);
 }
 
@@ -281,8 +420,8 @@ Result<Grid> parseTiledJson(std::string_view text, const std::string& path, cons
 
 namespace detail {
 
-Result<std::vector<std::uint32_t>> parseJsonTilesetText(std::string_view text, const std::string& path,
-                                                        const std::string& property) {
+Result<TiledTilesetCollision> parseJsonTilesetText(std::string_view text, const std::string& path,
+                                                   const std::string& property) {
   try {
     auto parsed = parseJson(text, path);
     if (!parsed) return parsed.error();
