@@ -40,7 +40,8 @@ struct RunOptions {
   bool json = false;
   std::string trajectoryPath;
   std::string pngPath;
-  std::string pngView;  ///< "X0,Y0,X1,Y1", or empty for the whole map
+  std::string pngView;            ///< "X0,Y0,X1,Y1", or empty for the whole map
+  std::optional<SceneView> view;  ///< pngView as parsed by run()
   int obstacles = 0;
   std::string obstacleSize = "2,2";
   std::uint64_t seed = 0;
@@ -133,9 +134,7 @@ Status writeOutputs(const RunOptions& options, const NavAsset& asset, const std:
   if (!options.trajectoryPath.empty())
     if (Status written = tools::writeFileAtomically(options.trajectoryPath, csv); !written) return written;
   if (options.pngPath.empty()) return Status::success();
-  std::optional<SceneView> view;
-  if (!options.pngView.empty()) view = parseSceneView(options.pngView);
-  return writeScenePng(asset, routes, options.pngPath, view);
+  return writeScenePng(asset, routes, options.pngPath, options.view);
 }
 
 /// Means over routes: arrival, clean routes, switching, length ratio (arrived routes), H-times.
@@ -398,7 +397,7 @@ int run(RunOptions options) {
     return badInput("--safe-distance is not valid; expected world units > 0 (D_sa, default 1.5)");
   if (!(options.agent.releaseMargin >= 0.0) || !std::isfinite(options.agent.releaseMargin))
     return badInput("--release-margin is not valid; expected world units >= 0 (0: the paper's Figure 5 rule)");
-  if (!options.pngView.empty() && !parseSceneView(options.pngView))
+  if (!options.pngView.empty() && !(options.view = parseSceneView(options.pngView)))
     return badInput("--png-view '" + options.pngView +
                     "' is not valid; expected the world rectangle X0,Y0,X1,Y1 with X0 < X1 and Y0 < Y1, such as "
                     "420,600,540,670");

@@ -164,10 +164,11 @@ struct AgentDef {
   double stuckRadius = 1.25;
   /// When stuck: plan again from where the agent is, once (a Replanned event); stuck
   /// again without reaching a subgoal meanwhile: status Stuck and a Stuck event. False:
-  /// stuck at once, as in the paper, which never re-plans. An agent jammed when it
-  /// re-plans (its last move was refused; every action drives forward, so none may be
-  /// free) first turns on the spot, tracks at 0.5 rad/s in opposite directions, until
-  /// it faces its current subgoal (AgentState::turningInPlace), then decides again.
+  /// stuck at once, as in the paper, which never re-plans. After the re-plan the agent
+  /// first turns on the spot, tracks at 0.5 rad/s in opposite directions, until it faces
+  /// its current subgoal (AgentState::turningInPlace), then decides again: every action
+  /// drives forward, so a jammed agent may have none free, and one circling its subgoal
+  /// has it inside its turning circle.
   bool replanWhenStuck = true;
   /// World units; finite. 0 (the default): the agent drives through the plan's own
   /// subgoals, the corners of a shortest path, as in the paper. Otherwise each
@@ -222,7 +223,8 @@ struct AgentState {
   std::size_t avoidingDecisions = 0;  ///< decisions the OA policy took (S_min < D_sa), since setGoal
   std::size_t blockedMoves = 0;       ///< fixed steps refused since the goal was set
   std::size_t replans = 0;            ///< plans made again because the agent was stuck, since setGoal
-  bool turningInPlace = false;        ///< recovering from a jam (AgentDef::replanWhenStuck): no action held
+  bool turningInPlace =
+      false;  ///< turning on the spot after a stuck re-plan (AgentDef::replanWhenStuck): no action held
   std::uint64_t userData = 0;
 };
 

@@ -42,8 +42,8 @@ struct AgentSlot {
   /// Actions whose move from the current pose was refused (detail::actionBit); cleared
   /// when the agent moves.
   std::uint8_t refusedActions = 0;
-  /// Recovering from a jam: turning on the spot towards the current subgoal of the plan
-  /// just made again, instead of deciding (see AgentDef::replanWhenStuck).
+  /// After a stuck re-plan: turning on the spot towards the current subgoal of the new
+  /// plan, instead of deciding (see AgentDef::replanWhenStuck).
   bool turningInPlace = false;
   std::size_t decisions = 0;
   std::size_t actionChanges = 0;
@@ -612,10 +612,9 @@ double angleToSubgoal(const AgentSlot& agent) {
 /// (the disk stays where it is, so nothing can be overlapped), stopping when the agent
 /// faces its current subgoal; it then decides at once.
 void turnInPlace(AgentSlot& agent, double dt) {
-  constexpr double kTrackSpeed = 0.5;  // rad/s, the speed of the actions' turning track
+  const double track = wheelSpeeds(Action::Left).left;  // the actions' track speed, rad/s
   const double angle = angleToSubgoal(agent);
-  const WheelSpeeds spin =
-      angle > 0.0 ? WheelSpeeds{kTrackSpeed, -kTrackSpeed} : WheelSpeeds{-kTrackSpeed, kTrackSpeed};
+  const WheelSpeeds spin = angle > 0.0 ? WheelSpeeds{track, -track} : WheelSpeeds{-track, track};
   const double rate = std::abs(twist(spin, agent.def.robot).angular);
   // A relative margin, so that rounding never leaves a last turn too small to change
   // the heading's bits.
