@@ -37,6 +37,7 @@ struct RunOptions {
   std::string to;
   AgentOptions agent;
   std::string replan = "on";
+  std::string handOver = "nearest-reading";  ///< --hand-over, parsed into agent.handOver
   bool json = false;
   std::string trajectoryPath;
   std::string pngPath;
@@ -395,6 +396,18 @@ int run(RunOptions options) {
     return badInput("--stuck-radius is not valid; expected world units > 0 (default 1.25)");
   if (!(options.agent.safeDistance > 0.0) || !std::isfinite(options.agent.safeDistance))
     return badInput("--safe-distance is not valid; expected world units > 0 (D_sa, default 1.5)");
+  if (options.handOver == "nearest-reading") {
+    options.agent.handOver = HandOverRule::NearestReading;
+  } else if (options.handOver == "blocked-way") {
+    options.agent.handOver = HandOverRule::BlockedWay;
+  } else {
+    return badInput("--hand-over '" + options.handOver +
+                    "' is not valid; expected nearest-reading (the paper's Figure 5) or blocked-way");
+  }
+  if (!(options.agent.subgoalTolerance >= 0.0) || !std::isfinite(options.agent.subgoalTolerance))
+    return badInput("--subgoal-tolerance is not valid; expected world units >= 0 (default 1.5)");
+  if (!(options.agent.lookAheadMargin >= 0.0) || !std::isfinite(options.agent.lookAheadMargin))
+    return badInput("--look-ahead-margin is not valid; expected world units >= 0 (default 0.05)");
   if (!(options.agent.releaseMargin >= 0.0) || !std::isfinite(options.agent.releaseMargin))
     return badInput("--release-margin is not valid; expected world units >= 0 (0: the paper's Figure 5 rule)");
   if (!options.pngView.empty() && !(options.view = parseSceneView(options.pngView)))
@@ -481,6 +494,24 @@ const CommandRegistration registration{
       sub.add_option("--release-margin", options->agent.releaseMargin,
                      "OA, once acting, keeps acting until the nearest reading is D_sa + this (world units); 0 is "
                      "the paper's Figure 5 rule")
+          ->capture_default_str();
+      sub.add_option("--hand-over", options->handOver,
+                     "When OA may act: nearest-reading (the paper's Figure 5: while the nearest reading is below "
+                     "D_sa) or blocked-way (only while, besides, the way straight to the subgoal is not clear "
+                     "for the robot's disk; ArbitrationSettings::handOver)")
+          ->capture_default_str();
+      sub.add_option("--subgoal-tolerance", options->agent.subgoalTolerance,
+                     "World units: an intermediate subgoal is passed within this distance "
+                     "(ArbitrationSettings::subgoalTolerance)")
+          ->capture_default_str();
+      sub.add_flag("--look-ahead", options->agent.lookAhead,
+                   "Check each decision's whole move before taking it; take the policy's best clear action, or "
+                   "turn on the spot when none is clear (AgentDef::lookAhead; off: the paper's agent)");
+      sub.add_flag("--straighten", options->agent.straightenPlan,
+                   "Drop the subgoals the agent can skip by going straight over free cells of the planning grid "
+                   "(AgentDef::straightenPlan; off: every corner of the SSG path, as in the paper)");
+      sub.add_option("--look-ahead-margin", options->agent.lookAheadMargin,
+                     "World units of clearance --look-ahead keeps (AgentDef::lookAheadMargin)")
           ->capture_default_str();
       sub.add_option("--obstacles", options->obstacles,
                      "Drop up to K boxes on the planned subgoal sequence after planning (Figure 7): each on a segment "

@@ -36,6 +36,11 @@ AgentDef agentDef(const AgentOptions& options, Vec2 from) {
   def.stuckSeconds = options.stuckSeconds;
   def.stuckRadius = options.stuckRadius;
   def.laneOffset = options.laneOffset;
+  def.arbitration.handOver = options.handOver;
+  def.arbitration.subgoalTolerance = options.subgoalTolerance;
+  def.lookAhead = options.lookAhead;
+  def.straightenPlan = options.straightenPlan;
+  def.lookAheadMargin = options.lookAheadMargin;
   return def;
 }
 

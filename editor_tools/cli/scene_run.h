@@ -36,9 +36,14 @@ struct AgentOptions {
   double releaseMargin = ArbitrationSettings{}.releaseMargin;
   /// ArbitrationSettings::safeDistance (D_sa), world units: OA acts while S_min is below it.
   double safeDistance = ArbitrationSettings{}.safeDistance;
-  double stuckSeconds = AgentDef{}.stuckSeconds;  ///< AgentDef::stuckSeconds
-  double stuckRadius = AgentDef{}.stuckRadius;    ///< AgentDef::stuckRadius
-  double laneOffset = AgentDef{}.laneOffset;      ///< AgentDef::laneOffset
+  double stuckSeconds = AgentDef{}.stuckSeconds;                     ///< AgentDef::stuckSeconds
+  double stuckRadius = AgentDef{}.stuckRadius;                       ///< AgentDef::stuckRadius
+  double laneOffset = AgentDef{}.laneOffset;                         ///< AgentDef::laneOffset
+  HandOverRule handOver = ArbitrationSettings{}.handOver;            ///< ArbitrationSettings::handOver
+  double subgoalTolerance = ArbitrationSettings{}.subgoalTolerance;  ///< ArbitrationSettings::subgoalTolerance
+  bool lookAhead = AgentDef{}.lookAhead;                             ///< AgentDef::lookAhead
+  bool straightenPlan = AgentDef{}.straightenPlan;                   ///< AgentDef::straightenPlan
+  double lookAheadMargin = AgentDef{}.lookAheadMargin;               ///< AgentDef::lookAheadMargin
 };
 
 struct RouteSpec {

@@ -14,46 +14,6 @@
 namespace sgrl::test {
 namespace {
 
-/// Whether segment a-b meets the closed square [x0, x1] x [y0, y1] (Liang-Barsky).
-bool segmentMeetsSquare(Vec2 a, Vec2 b, double x0, double y0, double x1, double y1) {
-  double t0 = 0.0, t1 = 1.0;
-  const double d[2] = {b.x - a.x, b.y - a.y};
-  const double lo[2] = {x0 - a.x, y0 - a.y};
-  const double hi[2] = {x1 - a.x, y1 - a.y};
-  for (int axis = 0; axis < 2; ++axis) {
-    if (d[axis] == 0.0) {
-      if (lo[axis] > 0.0 || hi[axis] < 0.0) return false;
-      continue;
-    }
-    double enter = lo[axis] / d[axis], leave = hi[axis] / d[axis];
-    if (enter > leave) std::swap(enter, leave);
-    t0 = std::max(t0, enter);
-    t1 = std::min(t1, leave);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
-/// Every cell whose closed square the segment meets is inside the grid and free.
-bool clearByBruteForce(const Grid& grid, Vec2 a, Vec2 b) {
-  const double s = grid.cellSize();
-  const Vec2 o = grid.origin();
-  const Vec2 size = grid.worldSize();
-  if (std::min(a.x, b.x) < o.x || std::max(a.x, b.x) > o.x + size.x || std::min(a.y, b.y) < o.y ||
-      std::max(a.y, b.y) > o.y + size.y)
-    return false;
-  const int xlo = static_cast<int>(std::floor((std::min(a.x, b.x) - o.x) / s)) - 1;
-  const int xhi = static_cast<int>(std::floor((std::max(a.x, b.x) - o.x) / s)) + 1;
-  const int ylo = static_cast<int>(std::floor((std::min(a.y, b.y) - o.y) / s)) - 1;
-  const int yhi = static_cast<int>(std::floor((std::max(a.y, b.y) - o.y) / s)) + 1;
-  for (int y = ylo; y <= yhi; ++y)
-    for (int x = xlo; x <= xhi; ++x)
-      if (grid.blocked(x, y) &&
-          segmentMeetsSquare(a, b, o.x + x * s, o.y + y * s, o.x + (x + 1) * s, o.y + (y + 1) * s))
-        return false;
-  return true;
-}
-
 struct Route {
   Vec2 from, to;
   double heading;

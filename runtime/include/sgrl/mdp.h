@@ -26,6 +26,7 @@
 // Everything here is allocation-free except the *BasisSpec() factories.
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -59,6 +60,19 @@ double signedAngleTo(double heading, double dx, double dy);
 
 // ------------------------------------------------------------------- arbitration
 
+/// When OA may act (ArbitrationSettings::handOver).
+enum class HandOverRule : std::uint8_t {
+  /// Paper Fig. 5: OA acts while the nearest reading is below D_sa.
+  NearestReading,
+  /// OA acts only while the nearest reading is below D_sa AND the way to the current
+  /// subgoal is not clear: a disk of the robot's radius swept from the robot straight
+  /// towards the subgoal, up to the sensor range, would touch something. Walls the plan
+  /// already passes at a safe distance then leave SA in charge, so a robot in a corridor
+  /// narrower than 2 D_sa still heads for its subgoal; an obstacle the plan did not know
+  /// of, on the way, hands over to OA as in the paper (docs/real-scale.md).
+  BlockedWay,
+};
+
 /// Paper Fig. 5. Also the home of D_sa for the OA comparative reward (Table 2).
 struct ArbitrationSettings {
   /// D_sa: OA takes over when S_min < this; world units, finite, >= 0.
@@ -74,6 +88,8 @@ struct ArbitrationSettings {
   double subgoalTolerance = 1.5;
   /// The final goal is reached within this distance; world units, finite, >= 0.
   double finalGoalTolerance = 0.5;
+  /// When OA may act; the default is the paper's rule.
+  HandOverRule handOver = HandOverRule::NearestReading;
   /// Ok, or a BadArgument error naming the first bad field, its value and the limits.
   Status validate() const;
 };

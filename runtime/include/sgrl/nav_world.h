@@ -178,6 +178,27 @@ struct AgentDef {
   /// shared corridors then keep to separate lanes, as traffic does, instead of meeting
   /// head-on on the one shortest line. A crowd knob (docs/nav-world-results.md).
   double laneOffset = 0.0;
+  /// False (the default): the agent drives through every subgoal of the plan, the
+  /// corners of a shortest grid path, as in the paper. True: a subgoal the agent can skip,
+  /// going straight from the one before (or from its start) to a later one over free
+  /// cells of the planning grid only, is dropped from the plan (AgentState::subgoals and
+  /// the GoalPlan count show the result). On maps made from laser scans, whose ragged walls
+  /// put a corner every few cells, the plan then has a few long legs instead of many
+  /// jogs, each of which makes the agent turn (docs/real-scale.md). The free cells keep
+  /// the agent's clearance, so the straight legs keep it too; the path is no longer.
+  bool straightenPlan = false;
+  /// False (the default): the paper's agent, which meets a wall only when a move would
+  /// overlap it (a BlockedMove). True: before each decision's action is taken, its whole
+  /// move over the coming decision interval is checked against the scene with the disk
+  /// grown by lookAheadMargin; when it would touch something, the agent takes the
+  /// policy's best other action whose move is clear, and with none it turns on the spot
+  /// towards its current subgoal (AgentState::turningInPlace, counted as a decision and
+  /// an action change). A robot in corridors a few of its widths across needs it
+  /// (docs/real-scale.md). Agents that move later in the same step are not foreseen.
+  bool lookAhead = false;
+  /// World units, finite, >= 0: the clearance lookAhead keeps; ignored while the agent is
+  /// already closer than that to something (its move is then checked with the bare disk).
+  double lookAheadMargin = 0.05;
   /// Handed back in every event of this agent.
   std::uint64_t userData = 0;
 

@@ -1,5 +1,6 @@
 #include "policy/local_decision.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -52,6 +53,23 @@ Action chooseAction(const Policy& policy, Span<const double> raw, const Previous
 
 }  // namespace
 
+bool wayClear(const PhysicsScene& scene, Vec2 from, Vec2 target, double radius, double reach, BodyId self) {
+  const double dx = target.x - from.x;
+  const double dy = target.y - from.y;
+  const double length = portableHypot(dx, dy);
+  if (length == 0.0) return true;
+  const Vec2 along{dx / length, dy / length};
+  const Vec2 across{-along.y, along.x};
+  const double distance = std::min(length, reach);
+  constexpr int kRaysPerSide = 2;  // rays at 0, r/2 and r on each side
+  for (int i = -kRaysPerSide; i <= kRaysPerSide; ++i) {
+    const double offset = radius * i / kRaysPerSide;
+    const Vec2 start{from.x + across.x * offset, from.y + across.y * offset};
+    if (scene.rayDistance(start, along, distance, self) < distance) return false;
+  }
+  return true;
+}
+
 LocalDecision decide(const PhysicsScene& scene, const DecisionParts& parts, const RobotPose& pose, const Vec2* subgoal,
                      std::size_t subgoalIndex, const PreviousDecision& previous, BodyId self) {
   LocalDecision d;
@@ -63,6 +81,10 @@ LocalDecision decide(const PhysicsScene& scene, const DecisionParts& parts, cons
   }
   const MdpKind acting = previous.action ? previous.mdp : MdpKind::SubgoalApproaching;
   d.mdp = parts.oa != nullptr ? chooseMdp(d.readings, parts.arbitration, acting) : MdpKind::SubgoalApproaching;
+  if (d.mdp == MdpKind::ObstacleAvoiding && parts.arbitration.handOver == HandOverRule::BlockedWay &&
+      subgoal != nullptr &&
+      wayClear(scene, {pose.x, pose.y}, *subgoal, parts.robotRadius, parts.sensors->settings().range, self))
+    d.mdp = MdpKind::SubgoalApproaching;
   // checkDecisionParts matched each policy to its MDP, whose state has exactly these
   // inputs, so the policy's queries cannot fail here.
   if (d.mdp == MdpKind::ObstacleAvoiding) {

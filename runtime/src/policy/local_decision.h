@@ -15,6 +15,8 @@ struct DecisionParts {
   const Policy* sa = nullptr;
   const Policy* oa = nullptr;  ///< null: SA only
   ArbitrationSettings arbitration{};
+  /// The robot's disk radius, world units (HandOverRule::BlockedWay sweeps it).
+  double robotRadius = 0.0;
 };
 
 /// Ok when sa is a non-empty SA policy and oa (if any) a non-empty OA policy whose basis
@@ -34,6 +36,12 @@ struct PreviousDecision {
 
 /// Bit of one action in PreviousDecision::refusedActions.
 constexpr std::uint8_t actionBit(Action action) { return static_cast<std::uint8_t>(1u << actionIndex(action)); }
+
+/// True when a disk of `radius` swept from `from` straight towards `target`, for
+/// min(distance to target, reach), touches nothing but `self` (HandOverRule::BlockedWay).
+/// Approximated by parallel rays across the disk's width, at most half a radius apart,
+/// so an obstacle or agent narrower than that could slip between them.
+bool wayClear(const PhysicsScene& scene, Vec2 from, Vec2 target, double radius, double reach, BodyId self);
 
 /// Reads the sensors at pose and lets SA or OA choose (parts checked). subgoal: the one
 /// being approached (null once none is left: SA then sees distance and angle 0).

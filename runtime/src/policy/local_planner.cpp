@@ -47,7 +47,7 @@ void LocalPlanner::passReachedSubgoals() {
 
 LocalDecision LocalPlanner::decide() const {
   const Vec2* subgoal = subgoal_ < subgoals_.size() ? &subgoals_[subgoal_] : nullptr;
-  return detail::decide(scene_, {&sensors_, &sa_, oa_, arbitration_}, pose_, subgoal, subgoal_,
+  return detail::decide(scene_, {&sensors_, &sa_, oa_, arbitration_, robot_.radius}, pose_, subgoal, subgoal_,
                         {previousAction_, previousMdp_}, self_);
 }
 

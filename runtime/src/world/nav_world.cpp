@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <utility>
 
@@ -45,6 +46,14 @@ struct AgentSlot {
   /// After a stuck re-plan: turning on the spot towards the current subgoal of the new
   /// plan, instead of deciding (see AgentDef::replanWhenStuck).
   bool turningInPlace = false;
+  /// The world heading the turn on the spot ends at (AgentDef::lookAhead's escape); none:
+  /// facing the current subgoal.
+  std::optional<double> turnHeading;
+  /// A decision was taken in this fixed step's decision phase and is not yet counted
+  /// (the move phase may still replace its action: AgentDef::lookAhead).
+  bool decisionPending = false;
+  std::optional<Action> actionBeforeDecision;
+  bool turnedSinceDecision = false;  ///< the last thing done was a turn on the spot
   std::size_t decisions = 0;
   std::size_t actionChanges = 0;
   std::size_t avoidingDecisions = 0;
@@ -225,6 +234,9 @@ Result<int> stepsPerDecision(const AgentDef& def, const NavWorldDef& world) {
   if (!(std::isfinite(def.stuckRadius) && def.stuckRadius > 0.0))
     return Error{"NavWorld::addAgent: AgentDef.stuckRadius is " + number(def.stuckRadius) +
                  "; expected world units > 0 (default 1.25)"};
+  if (!(std::isfinite(def.lookAheadMargin) && def.lookAheadMargin >= 0.0))
+    return Error{"NavWorld::addAgent: AgentDef.lookAheadMargin is " + number(def.lookAheadMargin) +
+                 "; expected world units >= 0 (default 0.05)"};
   const double ratio = def.robot.decisionInterval / world.fixedStepSeconds;
   const double steps = std::round(ratio);
   if (steps < 1.0 || std::abs(ratio - steps) > 1e-9 * steps)
@@ -337,7 +349,7 @@ Result<AgentId> NavWorld::addAgent(const AgentDef& def) {
   agent.alive = true;
   agent.def = def;
   agent.parts = {&w.sensors, &w.asset->saPolicy().policy,
-                 def.useObstacleAvoidance ? &w.asset->oaPolicy().policy : nullptr, def.arbitration};
+                 def.useObstacleAvoidance ? &w.asset->oaPolicy().policy : nullptr, def.arbitration, def.robot.radius};
   agent.body = *body;
   agent.pose = def.pose;
   agent.previousPose = def.pose;
@@ -392,6 +404,23 @@ void keepToLane(const Grid& planning, AgentSlot& agent) {
   }
 }
 
+/// AgentDef::straightenPlan: drops each subgoal the agent can skip, going straight from
+/// where it is (or from the subgoal kept before) to a later one over free cells of the
+/// planning grid only; scans forward and stops at the first later subgoal not so reached.
+void straightenPlan(const Grid& planning, AgentSlot& agent) {
+  std::vector<Vec2>& subgoals = agent.subgoals;
+  std::size_t kept = 0;
+  Vec2 from{agent.pose.x, agent.pose.y};
+  for (std::size_t next = 0; next < subgoals.size();) {
+    std::size_t farthest = next;
+    while (farthest + 1 < subgoals.size() && detail::segmentClear(planning, from, subgoals[farthest + 1])) ++farthest;
+    subgoals[kept++] = subgoals[farthest];
+    from = subgoals[farthest];
+    next = farthest + 1;
+  }
+  subgoals.resize(kept);
+}
+
 /// Plans agent from its pose to goal; fills its subgoals and status. Its events (no path,
 /// or already there) go to `events`: the queue of the next step when the host set the
 /// goal, the current step's events when the world re-planned during a step.
@@ -424,6 +453,7 @@ GoalPlan plan(NavWorldState& w, AgentSlot& agent, AgentId id, Vec2 goal, std::ve
     agent.subgoals.push_back(planning.cellCenter(waypoints[i].x, waypoints[i].y));
   agent.goal = w.path.goalSnapped ? planning.cellCenter(w.path.goal.x, w.path.goal.y) : goal;
   agent.subgoals.push_back(agent.goal);
+  if (agent.def.straightenPlan) straightenPlan(currentPlanningGrid(w), agent);
   if (agent.def.laneOffset != 0.0) keepToLane(currentPlanningGrid(w), agent);
   result.goal = agent.goal;
   result.subgoalCount = agent.subgoals.size();
@@ -447,6 +477,7 @@ Result<GoalPlan> NavWorld::setGoal(AgentId id, Vec2 goal) {
   agent->requestedGoal = goal;
   agent->decisions = agent->actionChanges = agent->avoidingDecisions = agent->blockedMoves = agent->replans = 0;
   agent->replannedSinceProgress = false;
+  agent->turnedSinceDecision = false;
   return plan(w, *agent, id, goal, w.pendingEvents);
 }
 
@@ -613,7 +644,7 @@ double angleToSubgoal(const AgentSlot& agent) {
 /// faces its current subgoal; it then decides at once.
 void turnInPlace(AgentSlot& agent, double dt) {
   const double track = wheelSpeeds(Action::Left).left;  // the actions' track speed, rad/s
-  const double angle = angleToSubgoal(agent);
+  const double angle = agent.turnHeading ? wrapAngle(*agent.turnHeading - agent.pose.theta) : angleToSubgoal(agent);
   const WheelSpeeds spin = angle > 0.0 ? WheelSpeeds{track, -track} : WheelSpeeds{-track, track};
   const double rate = std::abs(twist(spin, agent.def.robot).angular);
   // A relative margin, so that rounding never leaves a last turn too small to change
@@ -622,6 +653,7 @@ void turnInPlace(AgentSlot& agent, double dt) {
   agent.pose = stepPose(agent.pose, spin, lastStep ? std::abs(angle) / rate : dt, agent.def.robot);
   if (lastStep) {
     agent.turningInPlace = false;
+    agent.turnHeading.reset();
     agent.refusedActions = 0;
     agent.stepsUntilDecision = 0;
   }
@@ -690,12 +722,81 @@ void decideIfDue(NavWorldState& w, std::size_t index) {
   const Vec2* subgoal = &agent.subgoals[agent.subgoalIndex];
   const LocalDecision d = detail::decide(w.scene, agent.parts, agent.pose, subgoal, agent.subgoalIndex,
                                          {agent.action, agent.mdp, agent.refusedActions}, agent.body);
-  if (agent.action && *agent.action != d.action) ++agent.actionChanges;
-  if (d.mdp == MdpKind::ObstacleAvoiding) ++agent.avoidingDecisions;
+  agent.decisionPending = true;
+  agent.actionBeforeDecision = agent.action;
   agent.action = d.action;
   agent.mdp = d.mdp;
-  ++agent.decisions;
   agent.stepsUntilDecision = stepsToNextDecision(w, agent, index);
+}
+
+/// AgentDef::lookAhead: true when holding action from `from` for the coming decision
+/// interval keeps the disk, grown by the margin (none if the agent is already that close),
+/// off everything.
+bool moveClear(const NavWorldState& w, const AgentSlot& agent, const RobotPose& from, Action action) {
+  const double radius = agent.def.robot.radius;
+  double grown = radius + agent.def.lookAheadMargin;
+  if (grown > radius && w.scene.overlapsDisk({from.x, from.y}, grown, agent.body)) grown = radius;
+  const double dt = w.def.fixedStepSeconds;
+  for (int step = 1; step <= agent.stepsPerDecision; ++step) {
+    const RobotPose pose = stepPose(from, action, dt * step, agent.def.robot);
+    if (w.scene.overlapsDisk({pose.x, pose.y}, grown, agent.body)) return false;
+  }
+  return true;
+}
+
+/// With every action's move refused: the heading nearest the direction of the current
+/// subgoal, in steps of kEscapeStep either way, from which driving forward is clear
+/// (none such: the subgoal's direction, and the stuck rules take over).
+double escapeHeading(const NavWorldState& w, const AgentSlot& agent) {
+  constexpr int kStepsPerHalfTurn = 12;
+  constexpr double kEscapeStep = std::numbers::pi / kStepsPerHalfTurn;
+  const Vec2 subgoal = agent.subgoals[agent.subgoalIndex];
+  const double towards = portableAtan2(subgoal.y - agent.pose.y, subgoal.x - agent.pose.x);
+  RobotPose probe = agent.pose;
+  for (int k = 0; k <= kStepsPerHalfTurn; ++k) {
+    for (int side : {1, -1}) {
+      if (k == 0 && side < 0) continue;
+      probe.theta = wrapAngle(towards + side * k * kEscapeStep);
+      if (moveClear(w, agent, probe, Action::Forward)) return probe.theta;
+    }
+  }
+  return towards;
+}
+
+/// AgentDef::lookAhead, in the move phase (overlap tests run on one thread): replaces a
+/// decided action whose move is not clear by the policy's best clear one, or by a turn on
+/// the spot when none is.
+void lookAheadAtDecision(NavWorldState& w, AgentSlot& agent) {
+  constexpr std::uint8_t kAllRefused = (1u << kActionCount) - 1;
+  while (!moveClear(w, agent, agent.pose, *agent.action)) {
+    agent.refusedActions |= detail::actionBit(*agent.action);
+    if (agent.refusedActions == kAllRefused) {
+      agent.turningInPlace = true;
+      agent.turnHeading = escapeHeading(w, agent);
+      return;
+    }
+    const LocalDecision d =
+        detail::decide(w.scene, agent.parts, agent.pose, &agent.subgoals[agent.subgoalIndex], agent.subgoalIndex,
+                       {agent.actionBeforeDecision, agent.mdp, agent.refusedActions}, agent.body);
+    agent.action = d.action;
+    agent.mdp = d.mdp;
+  }
+}
+
+/// Counts the decision of this fixed step (after lookAhead had its say): a turn on the
+/// spot, and whatever follows one, is an action change.
+void countDecision(AgentSlot& agent) {
+  agent.decisionPending = false;
+  ++agent.decisions;
+  if (agent.turningInPlace) {
+    if (agent.actionBeforeDecision || agent.turnedSinceDecision) ++agent.actionChanges;
+    agent.turnedSinceDecision = true;
+    return;
+  }
+  if (agent.turnedSinceDecision || (agent.actionBeforeDecision && *agent.actionBeforeDecision != *agent.action))
+    ++agent.actionChanges;
+  agent.turnedSinceDecision = false;
+  if (agent.mdp == MdpKind::ObstacleAvoiding) ++agent.avoidingDecisions;
 }
 
 // Slots a worker takes at a time: enough to amortise the shared counter, few enough to
@@ -734,6 +835,10 @@ void runFixedStep(NavWorldState& w) {
     if (!agent.alive || agent.status != AgentStatus::Moving) continue;
     const AgentId id{i + 1, agent.generation, w.tag};
     agent.previousPose = agent.pose;
+    if (agent.decisionPending) {
+      if (agent.def.lookAhead) lookAheadAtDecision(w, agent);
+      countDecision(agent);
+    }
     if (agent.turningInPlace) {
       turnInPlace(agent, dt);
       agent.movedInCall = w.stepCalls;
