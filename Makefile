@@ -7,7 +7,7 @@ JOBS         ?= $(shell nproc)
 WERROR       ?= ON
 CMAKE_FLAGS  ?=
 
-.PHONY: all deps configure build demo samples sample-building sample-dynamic sample-crowd test test-sanitize test-clang format format-check tidy bench clean
+.PHONY: all deps configure build demo samples sample-building sample-dynamic sample-crowd sample-dungeon test test-sanitize test-clang format format-check tidy bench clean
 
 all: build
 
@@ -33,7 +33,9 @@ sample-dynamic: build
 	@bash samples/dynamic/run.sh $(BUILD_DIR)
 sample-crowd: build
 	@bash samples/crowd/run.sh $(BUILD_DIR)
-samples: sample-building sample-dynamic sample-crowd
+sample-dungeon: build
+	@bash samples/dungeon/run.sh $(BUILD_DIR)
+samples: sample-building sample-dynamic sample-crowd sample-dungeon
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)

@@ -1,5 +1,5 @@
 # Headless sample scenes. Each sample is a folder with its data and a run.sh (make
-# sample-building, sample-dynamic, sample-crowd; make demo is the office).
+# sample-building, sample-dynamic, sample-crowd, sample-dungeon; make demo is the office).
 
 # HelloWorld: the whole host set-up (load a level, add an NPC, step to its goal), run by
 # ctest on the office level that `sgrl bake` makes first.
@@ -28,4 +28,13 @@ if(TARGET sgrl AND SGRL_BUILD_TESTS AND EXISTS "${SGRL_SHARED_MAPS_DIR}/ros/will
   add_test(NAME samples.building_quick COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/building/run.sh" "${PROJECT_BINARY_DIR}")
   set_tests_properties(samples.building_quick PROPERTIES LABELS sample TIMEOUT 600
     ENVIRONMENT "SGRL_SAMPLE_PAIRS=3;SGRL_MAPS=${SGRL_SHARED_MAPS_DIR}" PASS_REGULAR_EXPRESSION "arrived +3 of 3")
+endif()
+
+# The dungeon sample (a game tilemap at tile scale, no shared maps needed): the script fails
+# unless --agent tight brings at least 95 % of the NPCs home with 0 blocked moves, and unless
+# `sgrl generate dungeon --seed 7` still makes the committed map byte for byte.
+if(TARGET sgrl AND SGRL_BUILD_TESTS)
+  add_test(NAME samples.dungeon COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/dungeon/run.sh" "${PROJECT_BINARY_DIR}")
+  set_tests_properties(samples.dungeon PROPERTIES LABELS sample TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "tight agent: [0-9]+ of [0-9]+ arrived, 0 blocked moves")
 endif()

@@ -37,7 +37,12 @@ struct RunOptions {
   std::string to;
   AgentOptions agent;
   std::string replan = "on";
-  std::string handOver = "nearest-reading";  ///< --hand-over, parsed into agent.handOver
+  std::string agentStyle = "paper";  ///< --agent: paper (AgentDef{}) or tight (tightSpacesAgentDef())
+  std::string handOver;              ///< --hand-over, parsed into agent.handOver
+  // The options --agent tight sets unless they are given.
+  CLI::Option* handOverOption = nullptr;
+  CLI::Option* subgoalToleranceOption = nullptr;
+  CLI::Option* lookAheadMarginOption = nullptr;
   bool json = false;
   std::string trajectoryPath;
   std::string pngPath;
@@ -188,6 +193,14 @@ std::uint64_t routeSeed(std::uint64_t seed, std::size_t route) {
   return seed ^ (0x9E3779B97F4A7C15ULL * (static_cast<std::uint64_t>(route) + 1));
 }
 
+/// The paper's agent failing, in text mode: say which option is made for that.
+void hintTightAgent(const RunOptions& options, bool allArrived, std::size_t blockedMoves) {
+  if (options.agentStyle != "paper" || (allArrived && blockedMoves == 0)) return;
+  std::fprintf(stderr,
+               "hint: the paper's agent needs corridors many of its widths across; where they are a few widths "
+               "across, try --agent tight (docs/real-scale.md)\n");
+}
+
 int runOneRoute(const RunOptions& options, const std::shared_ptr<const NavAsset>& asset, Vec2 size) {
   const auto from = parsePoint(options.from);
   if (!from)
@@ -272,6 +285,7 @@ int runPairs(const RunOptions& options, const std::shared_ptr<const NavAsset>& a
   report["level"] = options.level;
   report["seed"] = options.seed;
   report["min_length"] = options.minLength;
+  report["agent"] = options.agentStyle;
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < runs.size(); ++i)
     rows.push_back(routeJson(runs[i], figures[i], pairs[i].from, pairs[i].to));
@@ -302,6 +316,7 @@ int runPairs(const RunOptions& options, const std::shared_ptr<const NavAsset>& a
   std::printf("H-time:     SSG %.2f us, grid A* %.2f us mean: A* takes %.1f x as long\n",
               summary["mean_h_time_us"].get<double>(), summary["mean_astar_h_time_us"].get<double>(),
               summary["astar_over_ssg_h_time"].get<double>());
+  hintTightAgent(options, allArrived, summary["collisions"].get<std::size_t>());
   return allArrived ? kExitOk : kExitFailure;
 }
 
@@ -396,11 +411,23 @@ int run(RunOptions options) {
     return badInput("--stuck-radius is not valid; expected world units > 0 (default 1.25)");
   if (!(options.agent.safeDistance > 0.0) || !std::isfinite(options.agent.safeDistance))
     return badInput("--safe-distance is not valid; expected world units > 0 (D_sa, default 1.5)");
+  if (options.agentStyle != "paper" && options.agentStyle != "tight")
+    return badInput("--agent '" + options.agentStyle +
+                    "' is not valid; expected paper (the paper's agent) or tight (corridors a few agent widths across)");
+  if (options.agentStyle == "tight") {
+    const AgentDef tight = tightSpacesAgentDef();
+    options.agent.lookAhead = options.agent.lookAhead || tight.lookAhead;
+    options.agent.straightenPlan = options.agent.straightenPlan || tight.straightenPlan;
+    if (options.handOverOption->count() == 0) options.agent.handOver = tight.arbitration.handOver;
+    if (options.subgoalToleranceOption->count() == 0)
+      options.agent.subgoalTolerance = tight.arbitration.subgoalTolerance;
+    if (options.lookAheadMarginOption->count() == 0) options.agent.lookAheadMargin = tight.lookAheadMargin;
+  }
   if (options.handOver == "nearest-reading") {
     options.agent.handOver = HandOverRule::NearestReading;
   } else if (options.handOver == "blocked-way") {
     options.agent.handOver = HandOverRule::BlockedWay;
-  } else {
+  } else if (!options.handOver.empty()) {
     return badInput("--hand-over '" + options.handOver +
                     "' is not valid; expected nearest-reading (the paper's Figure 5) or blocked-way");
   }
@@ -495,24 +522,31 @@ const CommandRegistration registration{
                      "OA, once acting, keeps acting until the nearest reading is D_sa + this (world units); 0 is "
                      "the paper's Figure 5 rule")
           ->capture_default_str();
-      sub.add_option("--hand-over", options->handOver,
-                     "When OA may act: nearest-reading (the paper's Figure 5: while the nearest reading is below "
-                     "D_sa) or blocked-way (only while, besides, the way straight to the subgoal is not clear "
-                     "for the robot's disk; ArbitrationSettings::handOver)")
+      sub.add_option("--agent", options->agentStyle,
+                     "paper: the paper's agent (AgentDef{}); tight: the options for corridors and doors a few "
+                     "agent widths across (tightSpacesAgentDef(): --look-ahead with margin 0, --straighten, "
+                     "--hand-over blocked-way, --subgoal-tolerance 0.5; options given explicitly win)")
           ->capture_default_str();
-      sub.add_option("--subgoal-tolerance", options->agent.subgoalTolerance,
-                     "World units: an intermediate subgoal is passed within this distance "
-                     "(ArbitrationSettings::subgoalTolerance)")
-          ->capture_default_str();
+      options->handOverOption = sub.add_option(
+          "--hand-over", options->handOver,
+          "When OA may act: nearest-reading (the paper's Figure 5: while the nearest reading is below D_sa; the "
+          "default) or blocked-way (only while, besides, the way straight to the subgoal is not clear for the "
+          "robot's disk; ArbitrationSettings::handOver)");
+      options->subgoalToleranceOption =
+          sub.add_option("--subgoal-tolerance", options->agent.subgoalTolerance,
+                         "World units: an intermediate subgoal is passed within this distance "
+                         "(ArbitrationSettings::subgoalTolerance)")
+              ->capture_default_str();
       sub.add_flag("--look-ahead", options->agent.lookAhead,
                    "Check each decision's whole move before taking it; take the policy's best clear action, or "
                    "turn on the spot when none is clear (AgentDef::lookAhead; off: the paper's agent)");
       sub.add_flag("--straighten", options->agent.straightenPlan,
                    "Drop the subgoals the agent can skip by going straight over free cells of the planning grid "
                    "(AgentDef::straightenPlan; off: every corner of the SSG path, as in the paper)");
-      sub.add_option("--look-ahead-margin", options->agent.lookAheadMargin,
-                     "World units of clearance --look-ahead keeps (AgentDef::lookAheadMargin)")
-          ->capture_default_str();
+      options->lookAheadMarginOption =
+          sub.add_option("--look-ahead-margin", options->agent.lookAheadMargin,
+                         "World units of clearance --look-ahead keeps (AgentDef::lookAheadMargin)")
+              ->capture_default_str();
       sub.add_option("--obstacles", options->obstacles,
                      "Drop up to K boxes on the planned subgoal sequence after planning (Figure 7): each on a segment "
                      "long enough to keep it 1.5 units clear of the segment's ends (the subgoals), the start and the "

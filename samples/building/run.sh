@@ -21,6 +21,16 @@ echo "== $pairs routes in metres (seed 1, at least 15 m apart); the issue on rea
   >"$samples_out/building_metres.json" || true
 metres_json="$samples_out/building_metres.json"
 echo "   arrived $(summary_value "$metres_json" arrived) of $pairs, $(summary_value "$metres_json" collisions) blocked moves"
+tight="$samples_out/willow_metres_faces.nav"
+echo "== the same floor baked with clearance to the wall faces, driven by --agent tight (docs/real-scale.md)"
+"$sgrl" bake "$building_map" --cell-size 0.2 --robot-radius 0.3 --safety 0.1 --clearance faces -o "$tight" --quiet \
+  >/dev/null
+"$sgrl" run "$tight" --pairs "$pairs" --min-length 15 --seed 1 --agent tight --json \
+  --png "$samples_out/building_metres_tight.png" >"$samples_out/building_metres_tight.json" || true
+tight_json="$samples_out/building_metres_tight.json"
+echo "   arrived $(summary_value "$tight_json" arrived) of $pairs, $(summary_value "$tight_json" collisions) blocked" \
+  "moves, switching $(printf '%.3f' "$(summary_value "$tight_json" mean_action_switching_frequency)"), length ratio" \
+  "$(printf '%.3f' "$(summary_value "$tight_json" mean_length_ratio)")"
 
 cells_json="$samples_out/building_cells.json"
 cat <<TABLE
@@ -33,4 +43,4 @@ Paper's regime, willow-full-0.05 ($pairs routes)     sgrl          paper (Buildi
   Table 5: SSG H-time (mean, us)               $(printf '%.2f' "$(summary_value "$cells_json" mean_h_time_us)")        117 / 541 / 371
   Table 5: grid A* H-time / SSG H-time         $(printf '%.1f' "$(summary_value "$cells_json" astar_over_ssg_h_time)")         178 / 195 / 107
 TABLE
-echo "wrote $samples_out/building_cells.{json,png} and building_metres.{json,png}"
+echo "wrote $samples_out/building_cells.{json,png}, building_metres.{json,png} and building_metres_tight.{json,png}"

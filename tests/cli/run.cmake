@@ -84,4 +84,26 @@ expect_bad_input("--png-view '5,5,1,9' is not valid" run "${NAV}" --from 3.5,3.5
 expect_bad_input("--stuck-radius is not valid" run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --stuck-radius 0)
 expect_bad_input("--safe-distance is not valid" run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --safe-distance 0)
 expect_bad_input("--lane-offset is not valid" run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --lane-offset inf)
+expect_bad_input("--agent 'fast' is not valid" run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --agent fast)
+expect_bad_input("--hand-over 'never' is not valid" run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --hand-over never)
+expect_bad_input("--subgoal-tolerance is not valid" run "${NAV}" --from 3.5,3.5 --to 46.5,46.5
+  --subgoal-tolerance -1)
+expect_bad_input("--look-ahead-margin is not valid" run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --agent tight
+  --look-ahead-margin nan)
+
+# --agent tight is exactly its options given one by one (tightSpacesAgentDef()); an option
+# given explicitly wins over it; and it drives another trajectory than the paper's agent.
+expect_success(run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --json --agent tight)
+string(JSON tight_sha GET "${last_out}" trajectory_sha256)
+string(JSON tight_collisions GET "${last_out}" collisions)
+expect_success(run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --json --look-ahead --look-ahead-margin 0 --straighten
+  --hand-over blocked-way --subgoal-tolerance 0.5)
+string(JSON spelled_sha GET "${last_out}" trajectory_sha256)
+expect_success(run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --json --agent tight --subgoal-tolerance 1.5)
+string(JSON overridden_sha GET "${last_out}" trajectory_sha256)
+if(NOT tight_sha STREQUAL spelled_sha OR tight_sha STREQUAL sha OR tight_sha STREQUAL overridden_sha
+   OR NOT tight_collisions EQUAL 0)
+  message(FATAL_ERROR "--agent tight ${tight_sha} (${tight_collisions} blocked), its options spelled out "
+                      "${spelled_sha}, with --subgoal-tolerance 1.5 ${overridden_sha}, paper ${sha}")
+endif()
 message(STATUS "sgrl run: arrived, 0 collisions, SSG ${ssg} = sgrl path, trajectory ${sha}")

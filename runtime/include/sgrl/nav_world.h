@@ -206,6 +206,14 @@ struct AgentDef {
   static constexpr double kProgressDistance = 0.1;
 };
 
+/// The agent options for levels whose corridors and doors are a few agent widths across:
+/// a robot of 0.3 m in a building baked in metres, an NPC of a third of a tile in a
+/// tilemap (docs/real-scale.md has the measurements). AgentDef{} with lookAhead on (margin
+/// 0), straightenPlan on, HandOverRule::BlockedWay and subgoalTolerance 0.5. AgentDef{}
+/// itself stays the paper's agent, which needs corridors many of its widths across.
+/// `sgrl run --agent tight` drives with these.
+AgentDef tightSpacesAgentDef();
+
 enum class AgentStatus : std::uint8_t {
   Idle,         ///< no goal
   Moving,       ///< following its plan

@@ -266,6 +266,16 @@ Status NavWorldDef::validate() const {
   return {};
 }
 
+AgentDef tightSpacesAgentDef() {
+  AgentDef def;
+  def.lookAhead = true;
+  def.lookAheadMargin = 0.0;
+  def.straightenPlan = true;
+  def.arbitration.handOver = HandOverRule::BlockedWay;
+  def.arbitration.subgoalTolerance = 0.5;
+  return def;
+}
+
 const char* agentStatusName(AgentStatus status) {
   switch (status) {
     case AgentStatus::Idle: return "idle";
