@@ -21,8 +21,8 @@ struct GenerateOptions {
 
 /// MovingAI octile text: '@' blocked, '.' free, the top row first.
 std::string movingAiText(const Grid& grid) {
-  std::string text = "type octile\nheight " + std::to_string(grid.height()) + "\nwidth " +
-                     std::to_string(grid.width()) + "\nmap\n";
+  std::string text =
+      "type octile\nheight " + std::to_string(grid.height()) + "\nwidth " + std::to_string(grid.width()) + "\nmap\n";
   for (int y = grid.height() - 1; y >= 0; --y) {
     for (int x = 0; x < grid.width(); ++x) text += grid.blocked(x, y) ? '@' : '.';
     text += '\n';
@@ -38,8 +38,8 @@ int run(const GenerateOptions& options) {
   std::size_t free = 0;
   for (int y = 0; y < grid->height(); ++y)
     for (int x = 0; x < grid->width(); ++x) free += !grid->blocked(x, y);
-  std::printf("wrote %s: %d x %d tiles, %zu free (seed %llu)\n", options.output.c_str(), grid->width(),
-              grid->height(), free, static_cast<unsigned long long>(options.seed));
+  std::printf("wrote %s: %d x %d tiles, %zu free (seed %llu)\n", options.output.c_str(), grid->width(), grid->height(),
+              free, static_cast<unsigned long long>(options.seed));
   return kExitOk;
 }
 
@@ -63,8 +63,9 @@ const CommandRegistration registration{
       sub.add_option("--loop-share", options->dungeon.loopShare,
                      "Share of rooms given a second corridor to a random room (loops), 0 to 1")
           ->capture_default_str();
-      sub.footer("Example: sgrl generate dungeon --seed 3 -o dungeon.map && sgrl bake dungeon.map --robot-radius 0.35 "
-                 "--safety 0.1 --clearance faces -o dungeon.nav");
+      sub.footer(
+          "Example: sgrl generate dungeon --seed 3 -o dungeon.map && sgrl bake dungeon.map --robot-radius 0.35 "
+          "--safety 0.1 --clearance faces -o dungeon.nav");
       return [options] { return run(*options); };
     }};
 

@@ -412,8 +412,9 @@ int run(RunOptions options) {
   if (!(options.agent.safeDistance > 0.0) || !std::isfinite(options.agent.safeDistance))
     return badInput("--safe-distance is not valid; expected world units > 0 (D_sa, default 1.5)");
   if (options.agentStyle != "paper" && options.agentStyle != "tight")
-    return badInput("--agent '" + options.agentStyle +
-                    "' is not valid; expected paper (the paper's agent) or tight (corridors a few agent widths across)");
+    return badInput(
+        "--agent '" + options.agentStyle +
+        "' is not valid; expected paper (the paper's agent) or tight (corridors a few agent widths across)");
   if (options.agentStyle == "tight") {
     const AgentDef tight = tightSpacesAgentDef();
     options.agent.lookAhead = options.agent.lookAhead || tight.lookAhead;

@@ -87,12 +87,14 @@ Result<Grid> dungeonMap(const DungeonMapSettings& settings, std::uint64_t seed) 
     room.height = draw(rng, settings.minRoomSide, settings.maxRoomSide);
     room.x = draw(rng, 1, settings.width - 1 - room.width);
     room.y = draw(rng, 1, settings.height - 1 - room.height);
-    if (std::all_of(rooms.begin(), rooms.end(), [&](const Room& other) { return apart(room, other, kWallBetweenRooms); }))
+    if (std::all_of(rooms.begin(), rooms.end(),
+                    [&](const Room& other) { return apart(room, other, kWallBetweenRooms); }))
       rooms.push_back(room);
   }
   if (rooms.size() < 2)
-    return Error{"dungeon map: only " + std::to_string(rooms.size()) + " room fits in " + std::to_string(settings.width) +
-                 " x " + std::to_string(settings.height) + " tiles; make the map larger or maxRoomSide smaller"};
+    return Error{"dungeon map: only " + std::to_string(rooms.size()) + " room fits in " +
+                 std::to_string(settings.width) + " x " + std::to_string(settings.height) +
+                 " tiles; make the map larger or maxRoomSide smaller"};
   for (const Room& room : rooms) carve(grid, room.x, room.y, room.x + room.width - 1, room.y + room.height - 1);
   const auto distance2 = [](const Room& a, const Room& b) {
     const long dx = a.centreX() - b.centreX(), dy = a.centreY() - b.centreY();

@@ -21,13 +21,13 @@
 namespace sgrl::tools {
 
 struct DungeonMapSettings {
-  int width = 64;                 ///< tiles, 16..4096
-  int height = 48;                ///< tiles, 16..4096
-  int rooms = 10;                 ///< rooms to place, 2..4096; fewer when the map is full
-  int minRoomSide = 4;            ///< tiles, >= 2
-  int maxRoomSide = 10;           ///< tiles, >= minRoomSide
-  int corridorWidth = 2;          ///< tiles, 1..minRoomSide
-  double loopShare = 0.25;        ///< share of rooms given a second corridor, in [0, 1]
+  int width = 64;           ///< tiles, 16..4096
+  int height = 48;          ///< tiles, 16..4096
+  int rooms = 10;           ///< rooms to place, 2..4096; fewer when the map is full
+  int minRoomSide = 4;      ///< tiles, >= 2
+  int maxRoomSide = 10;     ///< tiles, >= minRoomSide
+  int corridorWidth = 2;    ///< tiles, 1..minRoomSide
+  double loopShare = 0.25;  ///< share of rooms given a second corridor, in [0, 1]
   /// Ok, or an error naming the first bad field, its value and the limits.
   Status validate() const;
 };

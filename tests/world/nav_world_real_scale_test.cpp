@@ -37,8 +37,9 @@ constexpr double kNpcSafety = 0.1;
 
 std::shared_ptr<const NavAsset> dungeonAsset() {
   static const std::shared_ptr<const NavAsset> asset = []() -> std::shared_ptr<const NavAsset> {
-    Result<NavAsset> built = NavAsset::build(makeInput(gridFromRows(kDungeonRows), NavGraphKind::Simple,
-                                                       AlertSettings{kNpcRadius, kNpcSafety, ClearanceRule::CellFaces}));
+    Result<NavAsset> built =
+        NavAsset::build(makeInput(gridFromRows(kDungeonRows), NavGraphKind::Simple,
+                                  AlertSettings{kNpcRadius, kNpcSafety, ClearanceRule::CellFaces}));
     if (!built.ok()) {
       ADD_FAILURE() << built.message();
       return nullptr;
