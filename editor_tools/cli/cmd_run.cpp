@@ -40,6 +40,7 @@ struct RunOptions {
   std::string agentStyle = "paper";  ///< --agent: paper (AgentDef{}) or tight (tightSpacesAgentDef())
   std::string handOver;              ///< --hand-over, parsed into agent.handOver
   // The options --agent tight sets unless they are given.
+  CLI::Option* radiusOption = nullptr;
   CLI::Option* handOverOption = nullptr;
   CLI::Option* subgoalToleranceOption = nullptr;
   CLI::Option* lookAheadMarginOption = nullptr;
@@ -183,7 +184,7 @@ tools::ObstacleDropSettings dropSettings(const RunOptions& options, Vec2 size, s
   drop.count = options.obstacles;
   drop.halfWidth = size.x / 2.0;
   drop.halfHeight = size.y / 2.0;
-  drop.passageWidth = 2.0 * 2.0 * RobotSettings{}.radius;  // two robot diameters (AgentDef's default robot)
+  drop.passageWidth = 2.0 * 2.0 * options.agent.radius;  // two robot diameters
   drop.seed = seed;
   return drop;
 }
@@ -220,6 +221,8 @@ int runOneRoute(const RunOptions& options, const std::shared_ptr<const NavAsset>
   const nlohmann::ordered_json row = routeJson(*run, figures, *from, *to);
   for (auto it = row.begin(); it != row.end(); ++it) report[it.key()] = it.value();
   report["seed"] = options.seed;
+  report["agent"] = options.agentStyle;
+  report["agent_radius"] = options.agent.radius;
   if (options.json) {
     std::printf("%s\n", report.dump(2).c_str());
     return run->arrived() ? kExitOk : kExitFailure;
@@ -247,8 +250,7 @@ int runOneRoute(const RunOptions& options, const std::shared_ptr<const NavAsset>
 
 int runPairs(const RunOptions& options, const std::shared_ptr<const NavAsset>& asset, Vec2 size) {
   const Grid& planning = asset->planningGrid();
-  RoutePairDraws draws(planning,
-                       cellsThatFit(largestComponent(planning), asset->distanceMap(), AgentDef{}.robot.radius),
+  RoutePairDraws draws(planning, cellsThatFit(largestComponent(planning), asset->distanceMap(), options.agent.radius),
                        options.minLength, options.seed);
   if (options.minLength > draws.span())
     return badInput("--min-length " + formatNumber(options.minLength) +
@@ -286,6 +288,7 @@ int runPairs(const RunOptions& options, const std::shared_ptr<const NavAsset>& a
   report["seed"] = options.seed;
   report["min_length"] = options.minLength;
   report["agent"] = options.agentStyle;
+  report["agent_radius"] = options.agent.radius;
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < runs.size(); ++i)
     rows.push_back(routeJson(runs[i], figures[i], pairs[i].from, pairs[i].to));
@@ -407,6 +410,10 @@ int run(RunOptions options) {
     return badInput("--stuck-seconds is not valid; expected simulated seconds > 0 (default 10)");
   if (!std::isfinite(options.agent.laneOffset))
     return badInput("--lane-offset is not valid; expected finite world units (0: the paper's path)");
+  if (!(options.agent.radius > 0.0) || !std::isfinite(options.agent.radius))
+    return badInput(
+        "--radius is not valid; expected the agent's radius in world units > 0 (default: the level's "
+        "baked robot radius)");
   if (!(options.agent.stuckRadius > 0.0) || !std::isfinite(options.agent.stuckRadius))
     return badInput("--stuck-radius is not valid; expected world units > 0 (default 1.25)");
   if (!(options.agent.safeDistance > 0.0) || !std::isfinite(options.agent.safeDistance))
@@ -480,6 +487,8 @@ int run(RunOptions options) {
   Result<NavAsset> loaded = NavAsset::loadFile(options.level);
   if (!loaded) return badInput(loaded.message());
   auto asset = std::make_shared<const NavAsset>(std::move(*loaded));
+  // The agents are the size the level was baked for, unless told otherwise.
+  if (options.radiusOption->count() == 0) options.agent.radius = asset->alert().robotRadius;
   if (crowd) return runAgents(options, asset);
   if (options.pairs > 0) return runPairs(options, asset, *size);
   return runOneRoute(options, asset, *size);
@@ -493,6 +502,10 @@ const CommandRegistration registration{
       sub.add_option("--from", options->from, "Start, world coordinates X,Y (one route)");
       sub.add_option("--to", options->to, "Goal, world coordinates X,Y (one route)");
       sub.add_option("--heading", options->agent.heading, "Start heading, radians CCW from +x")->capture_default_str();
+      options->radiusOption = sub.add_option(
+          "--radius", options->agent.radius,
+          "The agents' disk radius, world units (default: the robot radius the level was baked for, sgrl bake "
+          "--robot-radius)");
       sub.add_option("--max-seconds", options->agent.maxSeconds,
                      "Simulated time limit in seconds (0: 60 + 8 s per world unit of the (longest) plan)")
           ->capture_default_str();

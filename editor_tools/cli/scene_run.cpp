@@ -29,6 +29,7 @@ void appendPose(std::string& bytes, const RobotPose& pose) {
 AgentDef agentDef(const AgentOptions& options, Vec2 from) {
   AgentDef def;
   def.pose = {from.x, from.y, options.heading};
+  def.robot.radius = options.radius;
   def.useObstacleAvoidance = !options.saOnly;
   def.replanWhenStuck = options.replan;
   def.arbitration.releaseMargin = options.releaseMargin;
@@ -107,7 +108,7 @@ Result<CrowdRun> runCrowd(const std::shared_ptr<const NavAsset>& asset, const Cr
   if (!created) return created.error();
   NavWorld& world = *created;
   const Grid& planning = asset->planningGrid();
-  std::vector<Cell> component = cellsThatFit(largestComponent(planning), asset->distanceMap(), AgentDef{}.robot.radius);
+  std::vector<Cell> component = cellsThatFit(largestComponent(planning), asset->distanceMap(), spec.agent.radius);
   const double componentSpan = RoutePairDraws(planning, component, 0.0, 0).span();
   const double minLength = spec.minLength > 0.0 ? spec.minLength : 0.5 * componentSpan;
   RoutePairDraws draws(planning, std::move(component), minLength, spec.seed);

@@ -28,6 +28,9 @@ double defaultTimeLimit(double pathLength);
 bool placeObstacle(NavWorld& world, const tools::DroppedBox& box, bool replan);
 
 struct AgentOptions {
+  /// The agent's disk radius, world units, > 0 (sgrl run: the level's baked robot radius
+  /// unless --radius is given).
+  double radius = RobotSettings{}.radius;
   double heading = 0.0;     ///< start heading, radians CCW from +x
   bool saOnly = false;      ///< drive with the SA policy alone
   bool replan = true;       ///< a stuck agent plans again once

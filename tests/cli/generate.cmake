@@ -28,7 +28,15 @@ if(NOT sample STREQUAL committed)
 endif()
 expect_success(bake "${WORK_DIR}/a.map" --robot-radius 0.35 --safety 0.1 --clearance faces -o "${WORK_DIR}/a.nav"
   --quiet)
+# sgrl run sizes its agents to the level's baked robot radius unless --radius is given.
 expect_success(run "${WORK_DIR}/a.nav" --pairs 3 --min-length 15 --seed 1 --agent tight --json)
+string(JSON baked_radius GET "${last_out}" agent_radius)
+expect_success(run "${WORK_DIR}/a.nav" --pairs 1 --min-length 15 --seed 1 --agent tight --json --radius 0.3)
+string(JSON given_radius GET "${last_out}" agent_radius)
+if(NOT baked_radius EQUAL 0.35 OR NOT given_radius EQUAL 0.3)
+  message(FATAL_ERROR "agent radius ${baked_radius} by default (baked 0.35), ${given_radius} with --radius 0.3")
+endif()
+expect_bad_input("--radius is not valid" run "${WORK_DIR}/a.nav" --pairs 1 --radius -1)
 
 expect_bad_input("unknown map kind 'maze'" generate maze -o "${WORK_DIR}/x.map")
 expect_bad_input("corridorWidth" generate dungeon --corridor-width 9 -o "${WORK_DIR}/x.map")
