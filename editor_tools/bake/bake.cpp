@@ -26,16 +26,6 @@ const char* downsamplePolicyName(DownsamplePolicy policy) {
   return "any";
 }
 
-NavPolicy toNavPolicy(const PolicyFile& file) {
-  NavPolicy policy;
-  policy.policy = file.policy;
-  // The training object in the policy file's own order, each value as JSON text.
-  const nlohmann::ordered_json document = policyToJson(file.policy, file.training ? &*file.training : nullptr);
-  if (const auto training = document.find("training"); training != document.end())
-    for (const auto& [key, value] : training->items()) policy.training.push_back({key, value.dump()});
-  return policy;
-}
-
 Status checkPolicyKind(const NavPolicy& policy, MdpKind expected, const std::string& source) {
   if (policy.policy.mdp() != expected)
     return Error{"policy file '" + source + "' holds an " + mdpKindName(policy.policy.mdp()) + " policy where an " +
@@ -59,6 +49,16 @@ Result<int> downsampleFactor(const BakeOptions& options, double mapCellSize) {
 std::string jsonText(const nlohmann::json& value) { return value.dump(); }
 
 }  // namespace
+
+NavPolicy toNavPolicy(const PolicyFile& file) {
+  NavPolicy policy;
+  policy.policy = file.policy;
+  // The training object in the policy file's own order, each value as JSON text.
+  const nlohmann::ordered_json document = policyToJson(file.policy, file.training ? &*file.training : nullptr);
+  if (const auto training = document.find("training"); training != document.end())
+    for (const auto& [key, value] : training->items()) policy.training.push_back({key, value.dump()});
+  return policy;
+}
 
 Result<NavPolicy> loadNavPolicy(const std::string& path, MdpKind expected) {
   Result<PolicyFile> file = readPolicyJson(path);
@@ -114,7 +114,8 @@ Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& pro
   };
   Result<NavPolicy> sa = loadPolicy(options.saPolicyPath, MdpKind::SubgoalApproaching);
   if (!sa) return sa.error();
-  Result<NavPolicy> oa = loadPolicy(options.oaPolicyPath, MdpKind::ObstacleAvoiding);
+  Result<NavPolicy> oa = options.oaPolicy ? Result<NavPolicy>(*options.oaPolicy)
+                                          : loadPolicy(options.oaPolicyPath, MdpKind::ObstacleAvoiding);
   if (!oa) return oa.error();
 
   beginStage("import");
@@ -174,8 +175,10 @@ Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& pro
       {"graph", jsonText(navGraphKindName(options.graph))},
       {"distance_table_byte_limit", jsonText(options.hierarchy.distanceTableByteLimit)},
       {"sa_policy", jsonText(policySource(options.saPolicyPath, MdpKind::SubgoalApproaching))},
-      {"oa_policy", jsonText(policySource(options.oaPolicyPath, MdpKind::ObstacleAvoiding))},
+      {"oa_policy", jsonText(options.oaPolicy ? options.oaPolicyName
+                                              : policySource(options.oaPolicyPath, MdpKind::ObstacleAvoiding))},
   };
+  input.bakeInfo.insert(input.bakeInfo.end(), options.extraBakeInfo.begin(), options.extraBakeInfo.end());
 
   Result<NavAsset> built = NavAsset::build(std::move(input), [&](NavBuildStage buildStage) {
     if (buildStage != NavBuildStage::Done) beginStage(navBuildStageName(buildStage));

@@ -6,12 +6,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "import/import_map.h"
 #include "sgrl/nav_asset.h"
 #include "sgrl/result.h"
+#include "train/policy_json.h"
 
 namespace sgrl::tools {
 
@@ -38,6 +40,12 @@ struct BakeOptions {
   SubgoalHierarchySettings hierarchy;
   /// Policy files; empty: the bundled samples/policies/sa.json and oa.json.
   std::string saPolicyPath, oaPolicyPath;
+  /// An OA policy in memory instead of oaPolicyPath (sgrl bake --train-policies), and the
+  /// name the provenance gives its source.
+  std::optional<NavPolicy> oaPolicy;
+  std::string oaPolicyName;
+  /// Provenance entries (key, JSON text) appended after the bake's own.
+  std::vector<NavTextField> extraBakeInfo;
   ImportOptions import;  ///< image threshold, Tiled collision layer and property
 };
 
@@ -62,6 +70,8 @@ Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& pro
 
 /// A policy file's policy and its "training" object as text fields (JSON values).
 Result<NavPolicy> loadNavPolicy(const std::string& path, MdpKind expected);
+/// A policy file's contents as an asset's policy (the training object's fields as JSON text).
+NavPolicy toNavPolicy(const PolicyFile& file);
 /// The bundled policy for mdp.
 Result<NavPolicy> bundledNavPolicy(MdpKind mdp);
 

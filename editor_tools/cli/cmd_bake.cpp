@@ -6,12 +6,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "bake/bake.h"
 #include "clearance_option.h"
 #include "command.h"
 #include "import_flags.h"
+#include "level_policies.h"
 #include "render/atomic_file.h"
 #include "report_text.h"
 #include "train/terminal_progress.h"
@@ -31,6 +33,9 @@ struct BakeCommandOptions {
   ImportFlags import;  ///< --collision-layer, --collision-objects, --coverage
   bool json = false;
   bool quiet = false;
+  bool trainPolicies = false;
+  std::string trainAgent = "tight";
+  LevelTrainingSettings training;  ///< --seeds, --train-samples, --train-routes, --train-obstacles
 };
 
 Result<DownsamplePolicy> parseDownsamplePolicy(const std::string& name) {
@@ -78,6 +83,10 @@ int run(BakeCommandOptions& options) {
   if (Status flags = applyImportFlags(options.import, bake.mapPath, bake.import); !flags)
     return badInput(flags.message());
   if (options.output.empty()) return badInput("no output file given; pass -o level.nav");
+  if (options.trainAgent != "tight" && options.trainAgent != "paper")
+    return badInput("--train-agent '" + options.trainAgent + "' is not valid; expected tight or paper");
+  options.training.tightAgent = options.trainAgent == "tight";
+  if (Status s = options.training.validate(); !s) return badInput(s.message());
   std::error_code ec;
   if (std::filesystem::exists(options.output, ec) && std::filesystem::equivalent(options.output, bake.mapPath, ec))
     return badInput("-o '" + options.output + "' is the map file itself; write the level to another file");
@@ -90,6 +99,27 @@ int run(BakeCommandOptions& options) {
   if (!baked) {
     progress.finish();
     return badInput(baked.message());
+  }
+  std::optional<LevelPolicyChoice> trained;
+  if (options.trainPolicies) {
+    Result<LevelPolicyChoice> choice = chooseLevelPolicy(bake, baked->asset, options.training, progress);
+    if (!choice) {
+      progress.finish();
+      return badInput(choice.message());
+    }
+    // Candidate 0 is the policy the bake already holds: then only the record is added.
+    if (choice->chosen > 0) {
+      bake.oaPolicy = choice->oa;
+      bake.oaPolicyName = "trained on the level (" + choice->candidates[choice->chosen].source + ")";
+    }
+    bake.extraBakeInfo.push_back({"policy_training", choice->record});
+    trained = std::move(*choice);
+    progress.update("bake: writing the level with the chosen OA policy ...");
+    baked = tools::bakeLevel(bake);
+    if (!baked) {
+      progress.finish();
+      return badInput(baked.message());
+    }
   }
   const std::string bytes(reinterpret_cast<const char*>(baked->bytes.data()), baked->bytes.size());
   if (Status written = tools::writeFileAtomically(options.output, bytes); !written) {
@@ -125,6 +155,7 @@ int run(BakeCommandOptions& options) {
     for (const NavSectionInfo& section : asset.sections())
       sections.push_back({{"type", section.type}, {"size", section.size}, {"crc32", section.crc32}});
     report["sections"] = sections;
+    if (trained) report["policy_training"] = nlohmann::ordered_json::parse(trained->record);
     std::printf("%s\n", report.dump(2).c_str());
     return kExitOk;
   }
@@ -145,6 +176,16 @@ int run(BakeCommandOptions& options) {
   std::printf("\nstages:   ");
   for (const auto& stage : baked->stages) std::printf(" %s %.1f ms", stage.stage.c_str(), stage.milliseconds);
   std::printf("\n");
+  if (trained) {
+    std::printf("policies:  OA candidates (arrived of %d routes, blocked moves, mean switching):",
+                options.training.routes);
+    for (std::size_t i = 0; i < trained->candidates.size(); ++i) {
+      const PolicyCandidate& c = trained->candidates[i];
+      std::printf("%s %s %zu, %zu, %.3f", i == 0 ? "" : ";", c.source.c_str(), c.arrived, c.blockedMoves,
+                  c.meanSwitching);
+    }
+    std::printf("\n           chosen: %s\n", trained->candidates[trained->chosen].source.c_str());
+  }
   return kExitOk;
 }
 
@@ -186,6 +227,22 @@ const CommandRegistration registration{
       addImportFlags(sub, options->import);
       sub.add_option("--policies", options->policies,
                      "SA and OA policy files SA,OA (sgrl train); default: the bundled samples/policies");
+      sub.add_flag("--train-policies", options->trainPolicies,
+                   "Train OA policies on this level at --robot-radius (seeds 1..--seeds), drive each on seeded "
+                   "routes of the level with boxes dropped on the plans, and keep the best (the bake's own OA "
+                   "policy competes too); the asset records how it was chosen");
+      sub.add_option("--seeds", options->training.seeds, "--train-policies: trainings, 1 to 64")->capture_default_str();
+      sub.add_option("--train-samples", options->training.samples, "--train-policies: samples per training")
+          ->capture_default_str();
+      sub.add_option("--train-routes", options->training.routes, "--train-policies: evaluation routes per policy")
+          ->capture_default_str();
+      sub.add_option("--train-obstacles", options->training.obstacles,
+                     "--train-policies: boxes (one agent diameter square) dropped on each evaluation route")
+          ->capture_default_str();
+      sub.add_option("--train-agent", options->trainAgent,
+                     "--train-policies: the agent that drives the evaluation routes: tight (tightSpacesAgentDef()) "
+                     "or paper")
+          ->capture_default_str();
       sub.add_flag("--json", options->json, "Print a JSON report: stage times, sizes, sections");
       sub.add_flag("--quiet", options->quiet, "No progress lines on the terminal");
       sub.footer(

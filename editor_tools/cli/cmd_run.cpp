@@ -189,11 +189,6 @@ tools::ObstacleDropSettings dropSettings(const RunOptions& options, Vec2 size, s
   return drop;
 }
 
-/// The obstacle seed of route i of --pairs: distinct per route, fixed by --seed.
-std::uint64_t routeSeed(std::uint64_t seed, std::size_t route) {
-  return seed ^ (0x9E3779B97F4A7C15ULL * (static_cast<std::uint64_t>(route) + 1));
-}
-
 /// The paper's agent failing, in text mode: say which option is made for that.
 void hintTightAgent(const RunOptions& options, bool allArrived, std::size_t blockedMoves) {
   if (options.agentStyle != "paper" || (allArrived && blockedMoves == 0)) return;

@@ -24,6 +24,11 @@ std::vector<Cell> largestComponent(const Grid& planning);
 /// not (NavWorld would refuse an agent there).
 std::vector<Cell> cellsThatFit(const std::vector<Cell>& component, const DistanceMap& distances, double radius);
 
+/// The obstacle seed of route i of a run of seeded routes: distinct per route, fixed by seed.
+inline std::uint64_t routeSeed(std::uint64_t seed, std::size_t route) {
+  return seed ^ (0x9E3779B97F4A7C15ULL * (static_cast<std::uint64_t>(route) + 1));
+}
+
 struct RoutePair {
   Vec2 from{};
   Vec2 to{};
