@@ -20,6 +20,27 @@ if(TARGET sgrl AND SGRL_BUILD_TESTS)
   set_tests_properties(samples.game_loop PROPERTIES FIXTURES_REQUIRED office_nav)
 endif()
 
+# The SDL2 game (issue 15): a window, the level, NPCs driven by a NavWorld. `make deps`
+# installs libsdl2-dev; without it, configure with -DSGRL_SDL_GAME=OFF.
+option(SGRL_SDL_GAME "Build samples/sdl_game (needs SDL2)" ON)
+if(SGRL_SDL_GAME)
+  find_package(SDL2 CONFIG QUIET)
+  if(NOT SDL2_FOUND)
+    message(FATAL_ERROR "samples/sdl_game needs SDL2: install Debian's libsdl2-dev (make deps does), or configure "
+                        "with -DSGRL_SDL_GAME=OFF")
+  endif()
+  add_executable(sdl_game sdl_game/main.cpp sdl_game/view.cpp sdl_game/screenshot.cpp)
+  target_link_libraries(sdl_game PRIVATE sgrl::runtime sgrl_warnings SDL2::SDL2)
+  if(TARGET sgrl AND SGRL_BUILD_TESTS)
+    # 900 frames (15 s) headless on the office: the screenshot is checked by its pixels and
+    # the log for an arrival and no overlap (samples/sdl_game/check.py).
+    find_package(Python3 REQUIRED COMPONENTS Interpreter)
+    add_test(NAME samples.sdl_game COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/sdl_game/check.py"
+      $<TARGET_FILE:sdl_game> ${office_nav} ${CMAKE_CURRENT_BINARY_DIR}/sdl_game_work)
+    set_tests_properties(samples.sdl_game PROPERTIES FIXTURES_REQUIRED office_nav)
+  endif()
+endif()
+
 # The building sample, quick (3 routes), when the shared maps are there: in the paper's
 # regime every route must arrive with 0 blocked moves (Tables 3-4), so the script fails
 # otherwise. Label "sample": the sanitizer and clang runs leave it out (a Debug ASan build

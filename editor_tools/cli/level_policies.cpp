@@ -7,8 +7,8 @@
 #include <utility>
 
 #include "route_pairs.h"
-#include "sgrl/detail/message_number.h"
 #include "scene_run.h"
+#include "sgrl/detail/message_number.h"
 #include "train/training.h"
 
 namespace sgrl::cli {
