@@ -10,6 +10,7 @@ add_executable(game_loop game_loop.cpp)
 target_link_libraries(game_loop PRIVATE sgrl::runtime sgrl_warnings)
 if(TARGET sgrl AND SGRL_BUILD_TESTS)
   set(office_nav "${CMAKE_CURRENT_BINARY_DIR}/office.nav")
+  set(SGRL_OFFICE_NAV "${office_nav}" PARENT_SCOPE)  # for the plugin's tests (fixture office_nav)
   add_test(NAME samples.bake_office COMMAND sgrl bake "${CMAKE_CURRENT_SOURCE_DIR}/office/office.tmj"
     -o "${office_nav}" --quiet)
   set_tests_properties(samples.bake_office PROPERTIES FIXTURES_SETUP office_nav)

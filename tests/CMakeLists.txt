@@ -50,11 +50,10 @@ if(TARGET test_world)
   set_tests_properties(world.golden_with_sse2_libm PROPERTIES ENVIRONMENT "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-AVX")
 endif()
 
-# The plugin's C test, compiled by the C compiler only.
-add_executable(test_plugin_c "${PROJECT_SOURCE_DIR}/plugin/examples/c_smoke.c")
-target_link_libraries(test_plugin_c PRIVATE sgrl_plugin sgrl_warnings)  # sgrl_warnings: the sanitizers too
-set_target_properties(test_plugin_c PROPERTIES LINKER_LANGUAGE C)
-add_test(NAME plugin.c_smoke COMMAND test_plugin_c)
+# The C plugin: tests/plugin/*_test.cpp check it against the C++ NavWorld (test_plugin);
+# tests/plugin/CMakeLists.txt adds the C program, the exports, Python and install tests.
+sgrl_test_folder(plugin LIBS sgrl_plugin sgrl::runtime sgrl_tools_bake sgrl_tools_train sgrl_tools_import)
+add_subdirectory(plugin)
 
 # Command-line tests: tests/cli/*.cmake scripts run `sgrl` and check its output and exit codes.
 if(TARGET sgrl)

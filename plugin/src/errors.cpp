@@ -1,0 +1,45 @@
+#include "errors.h"
+
+#include <sstream>
+
+namespace sgrl::plugin {
+namespace {
+thread_local std::string lastError;
+
+sgrl_status statusOf(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::BadArgument: return SGRL_ERROR_INVALID_ARGUMENT;
+    case ErrorCode::Io: return SGRL_ERROR_IO;
+    case ErrorCode::BadAsset: return SGRL_ERROR_BAD_ASSET;
+    case ErrorCode::StaleHandle: return SGRL_ERROR_STALE_HANDLE;
+    case ErrorCode::OutOfMemory: return SGRL_ERROR_OUT_OF_MEMORY;
+    case ErrorCode::Internal: return SGRL_ERROR_INTERNAL;
+  }
+  return SGRL_ERROR_INTERNAL;
+}
+}  // namespace
+
+sgrl_status fail(sgrl_status status, const std::string& message) {
+  lastError = message;
+  return status;
+}
+
+sgrl_status failFrom(const char* call, const Error& error) {
+  return fail(statusOf(error.code), std::string(call) + ": " + error.message);
+}
+
+void clearError() { lastError.clear(); }
+
+sgrl_status nullArgument(const char* call, const char* what) {
+  return fail(SGRL_ERROR_INVALID_ARGUMENT, std::string(call) + ": " + what + " is NULL; pass a valid pointer");
+}
+
+sgrl_status notFinite(const char* call, const char* what, double value) {
+  std::ostringstream text;
+  text << call << ": " << what << " is " << value << ", not a finite number; pass world units (angles in radians)";
+  return fail(SGRL_ERROR_INVALID_ARGUMENT, text.str());
+}
+
+}  // namespace sgrl::plugin
+
+extern "C" const char* sgrl_last_error(void) { return sgrl::plugin::lastError.c_str(); }
