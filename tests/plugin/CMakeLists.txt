@@ -23,3 +23,29 @@ endif()
 add_test(NAME plugin.exports COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:sgrl_plugin>
   -DHEADER=${PROJECT_SOURCE_DIR}/plugin/include/sgrl/sgrl.h -DNM=${CMAKE_NM} -DREADELF=${CMAKE_READELF}
   -DABI_VERSION=${SGRL_ABI_VERSION} -P "${CMAKE_CURRENT_SOURCE_DIR}/exports.cmake")
+
+# The Python package (plugin/python, ctypes only) with Debian's python3 and its unittest,
+# and the crowd example, on the built library. Under the sanitizers python3 itself is not
+# instrumented, so the ASan runtime is preloaded (it must come first) and leak checking is
+# left off (the interpreter keeps memory until exit by design).
+find_program(SGRL_PYTHON3 python3 HINTS /usr/bin)
+if(SGRL_PYTHON3 AND SGRL_OFFICE_NAV)
+  set(python_environment "SGRL_PLUGIN_LIBRARY=$<TARGET_FILE:sgrl_plugin>" "SGRL_TEST_NAV=${SGRL_OFFICE_NAV}"
+    "PYTHONDONTWRITEBYTECODE=1")
+  if(SGRL_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime
+      OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_environment "LD_PRELOAD=${asan_runtime}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  elseif(SGRL_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
+      OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_environment "LD_PRELOAD=${asan_runtime}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+  add_test(NAME plugin.python COMMAND ${SGRL_PYTHON3} -m unittest discover
+    -s "${PROJECT_SOURCE_DIR}/plugin/python/tests" -t "${PROJECT_SOURCE_DIR}/plugin/python/tests" -v)
+  add_test(NAME plugin.python_crowd COMMAND ${SGRL_PYTHON3} "${PROJECT_SOURCE_DIR}/plugin/python/examples/crowd.py"
+    "${SGRL_OFFICE_NAV}" --agents 12 --seconds 120)
+  set_tests_properties(plugin.python plugin.python_crowd PROPERTIES FIXTURES_REQUIRED office_nav
+    ENVIRONMENT "${python_environment}")
+  set_tests_properties(plugin.python_crowd PROPERTIES PASS_REGULAR_EXPRESSION "arrived [1-9]")
+endif()

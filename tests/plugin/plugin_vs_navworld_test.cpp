@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <random>
@@ -95,20 +96,21 @@ TEST(PluginVsNavWorld, TheSameCallsGiveTheSameBitsEveryStep) {
   ObstacleId cppCrate;
   sgrl_obstacle_id cCrate{};
   std::size_t eventsSeen = 0;
-  for (int step = 0; step < 900; ++step) {
+  for (int step = 0; step < 2000; ++step) {
     // Changes on both sides at the same steps: an obstacle added, moved, removed; a
     // teleport; a goal cleared and set again.
     if (step == 40) {
       Result<ObstacleId> added = cpp.addObstacle(BoxShape{0.6, 0.3}, {{30.5, 30.5}, 0.4});
       const sgrl_status cAdded = sgrl_obstacle_add_box(c.world, 30.5, 30.5, 0.6, 0.3, 0.4, &cCrate);
-      ASSERT_EQ(added.ok(), cAdded == SGRL_OK) << sgrl_last_error();
-      if (added.ok()) cppCrate = *added;
+      ASSERT_TRUE(added.ok()) << added.message();
+      ASSERT_EQ(cAdded, SGRL_OK) << sgrl_last_error();
+      cppCrate = *added;
     }
-    if (step == 120 && cppCrate) {
-      const bool moved = cpp.moveObstacle(cppCrate, {{20.5, 25.5}, -0.3}).ok();
-      EXPECT_EQ(moved, sgrl_obstacle_move(c.world, cCrate, 20.5, 25.5, -0.3) == SGRL_OK);
+    if (step == 120) {
+      EXPECT_TRUE(cpp.moveObstacle(cppCrate, {{20.5, 25.5}, -0.3}).ok());
+      EXPECT_C_OK(sgrl_obstacle_move(c.world, cCrate, 20.5, 25.5, -0.3));
     }
-    if (step == 300 && cppCrate) {
+    if (step == 300) {
       EXPECT_TRUE(cpp.removeObstacle(cppCrate).ok());
       EXPECT_C_OK(sgrl_obstacle_remove(c.world, cCrate));
     }
@@ -124,8 +126,9 @@ TEST(PluginVsNavWorld, TheSameCallsGiveTheSameBitsEveryStep) {
       EXPECT_TRUE(cpp.setGoal(cppAgents[1], {44.5, 44.5}).ok());
       EXPECT_C_OK(sgrl_agent_set_goal(c.world, cAgents[1], 44.5, 44.5));
     }
-    // Jittery frames, the same on both sides.
-    const double frame = (step % 3 == 0) ? 1.0 / 144.0 : (step % 3 == 1 ? 1.0 / 60.0 : 0.05);
+    // Jittery frames, the same on both sides, and one hitch (beyond maxFixedStepsPerCall).
+    double frame = (step % 3 == 0) ? 1.0 / 60.0 : (step % 3 == 1 ? 0.1 : 0.3);
+    if (step == 500) frame = 2.0;
     Result<NavStepInfo> info = cpp.step(frame);
     ASSERT_TRUE(info.ok());
     ASSERT_EQ(sgrl_world_step(c.world, frame), SGRL_OK) << sgrl_last_error();
@@ -173,6 +176,11 @@ TEST(PluginVsNavWorld, TheSameCallsGiveTheSameBitsEveryStep) {
     if (::testing::Test::HasFailure()) break;  // one step's differences are enough to read
   }
   EXPECT_GT(eventsSeen, std::size(routes)) << "the agents passed subgoals and arrived";
+  int arrived = 0;
+  for (AgentId id : cppAgents) arrived += stateOf(cpp, id).status == AgentStatus::Arrived ? 1 : 0;
+  EXPECT_GE(arrived, 3) << "most of the office routes end within the 2000 frames (about 240 s)";
+  std::printf("plugin vs NavWorld: %zu events, %d of %zu arrived, the same bits throughout\n", eventsSeen, arrived,
+              std::size(routes));
 }
 
 TEST(PluginVsNavWorld, FindPathLengthsAreGridAStarLengths) {
