@@ -75,7 +75,7 @@ if(TARGET sgrl AND NOT SGRL_SANITIZE)
     -DSGRL=$<TARGET_FILE:sgrl> -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embed_work -DCXX=${CMAKE_CXX_COMPILER}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/embed/embed.cmake")
-  set_tests_properties(embed.game PROPERTIES TIMEOUT 900 LABELS embed)
+  set_tests_properties(embed.game PROPERTIES TIMEOUT 900 LABELS embed RESOURCE_LOCK sgrl_install)
 endif()
 
 # Benchmarks: tests/bench/<name>.cpp -> bench_<name>. A short smoke run per benchmark

@@ -49,3 +49,15 @@ if(SGRL_PYTHON3 AND SGRL_OFFICE_NAV)
     ENVIRONMENT "${python_environment}")
   set_tests_properties(plugin.python_crowd PROPERTIES PASS_REGULAR_EXPRESSION "arrived [1-9]")
 endif()
+
+# Install into a scratch prefix and build C clients with pkg-config and find_package
+# (seconds: the built tree is installed, not rebuilt). Needs the whole build installed,
+# so not under the sanitizers (whose library a plain client could not link).
+if(SGRL_OFFICE_NAV AND NOT SGRL_SANITIZE)
+  add_test(NAME plugin.install COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_work -DCC=${CMAKE_C_COMPILER}
+    -DNAV=${SGRL_OFFICE_NAV} -DREADELF=${CMAKE_READELF} -DABI_VERSION=${SGRL_ABI_VERSION}
+    -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/install.cmake")
+  set_tests_properties(plugin.install PROPERTIES FIXTURES_REQUIRED office_nav TIMEOUT 300
+    RESOURCE_LOCK sgrl_install)  # cmake --install writes the build's install_manifest.txt
+endif()

@@ -1,0 +1,13 @@
+# A C project that finds an installed sgrl with find_package (tests/plugin/install.cmake).
+cmake_minimum_required(VERSION 3.25)
+project(sgrl_c_client LANGUAGES C)
+find_package(sgrl REQUIRED)
+foreach(target IN ITEMS sgrl::plugin sgrl::runtime)
+  if(NOT TARGET ${target})
+    message(FATAL_ERROR "find_package(sgrl) gave no ${target}")
+  endif()
+endforeach()
+add_executable(client client.c)
+set_target_properties(client PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(client PRIVATE -Wall -Werror -pedantic)
+target_link_libraries(client PRIVATE sgrl::plugin)
