@@ -26,19 +26,24 @@ sgrl_status nullArgument(const char* call, const char* what);
 /// INVALID_ARGUMENT naming the parameter unless value is finite.
 sgrl_status notFinite(const char* call, const char* what, double value);
 
+/// Sets "<call><what>" as the message without throwing: when even that cannot be
+/// stored (no memory left), sgrl_last_error() falls back to a fixed text.
+sgrl_status failQuietly(sgrl_status status, const char* call, const char* what, const char* detail = "") noexcept;
+
 /// Runs body (returning sgrl_status) with the message cleared first; any exception
-/// becomes OUT_OF_MEMORY (std::bad_alloc) or INTERNAL with its text.
+/// becomes OUT_OF_MEMORY (std::bad_alloc) or INTERNAL with its text. noexcept: nothing
+/// leaves through the C boundary.
 template <class Body>
 sgrl_status guarded(const char* call, Body&& body) noexcept {
   try {
     clearError();
     return body();
   } catch (const std::bad_alloc&) {
-    return fail(SGRL_ERROR_OUT_OF_MEMORY, std::string(call) + ": out of memory");
+    return failQuietly(SGRL_ERROR_OUT_OF_MEMORY, call, ": out of memory");
   } catch (const std::exception& e) {
-    return fail(SGRL_ERROR_INTERNAL, std::string(call) + ": internal error: " + e.what() + " (please report it)");
+    return failQuietly(SGRL_ERROR_INTERNAL, call, ": internal error (please report it): ", e.what());
   } catch (...) {
-    return fail(SGRL_ERROR_INTERNAL, std::string(call) + ": internal error: unknown exception (please report it)");
+    return failQuietly(SGRL_ERROR_INTERNAL, call, ": internal error (please report it): unknown exception");
   }
 }
 

@@ -9,13 +9,7 @@ cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (exit ${rc}):\n${out}\n${err}")
-  endif()
-  set(last_out "${out}" PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/../support/run_step.cmake")  # run(<what> <command>...)
 
 run("bake" "${SGRL}" bake "${SOURCE_DIR}/samples/office/office.tmj" -o "${WORK_DIR}/office.nav" --quiet)
 run("bake" "${SGRL}" bake "${SOURCE_DIR}/samples/office/office.tmj" -o "${WORK_DIR}/office_two_level.nav" --quiet

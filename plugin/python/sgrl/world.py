@@ -177,9 +177,9 @@ class World:
     def __exit__(self, *exception):
         self.close()
 
-    def __del__(self):
+    def __del__(self, _destroy=lib.sgrl_world_destroy):  # bound now: module globals may be gone at exit
         if getattr(self, "_pointer", None) is not None:
-            lib.sgrl_world_destroy(self._pointer)
+            _destroy(self._pointer)
             self._pointer = None
 
     @property
