@@ -20,6 +20,8 @@ static_assert(static_cast<int>(sgrl::Action::Left) == SGRL_ACTION_LEFT);
 static_assert(static_cast<int>(sgrl::Action::Right) == SGRL_ACTION_RIGHT);
 static_assert(static_cast<int>(sgrl::MdpKind::SubgoalApproaching) == SGRL_POLICY_SUBGOAL_APPROACHING);
 static_assert(static_cast<int>(sgrl::MdpKind::ObstacleAvoiding) == SGRL_POLICY_OBSTACLE_AVOIDING);
+static_assert(static_cast<int>(sgrl::HandOverRule::NearestReading) == SGRL_HAND_OVER_NEAREST_READING);
+static_assert(static_cast<int>(sgrl::HandOverRule::BlockedWay) == SGRL_HAND_OVER_BLOCKED_WAY);
 
 namespace {
 
@@ -46,9 +48,16 @@ sgrl_status toAgentDef(const sgrl_agent_def& in, sgrl::AgentDef& out) {
   out.stuckSeconds = in.stuck_seconds;
   out.stuckRadius = in.stuck_radius;
   out.laneOffset = in.lane_offset;
+  out.lookAheadMargin = in.look_ahead_margin;
   out.userData = in.user_data;
   out.useObstacleAvoidance = in.use_obstacle_avoidance != 0;
   out.replanWhenStuck = in.replan_when_stuck != 0;
+  out.straightenPlan = in.straighten_plan != 0;
+  out.lookAhead = in.look_ahead != 0;
+  if (in.hand_over != SGRL_HAND_OVER_NEAREST_READING && in.hand_over != SGRL_HAND_OVER_BLOCKED_WAY)
+    return fail(SGRL_ERROR_INVALID_ARGUMENT, "sgrl_agent_add: hand_over is " + std::to_string(in.hand_over) +
+                                                 "; use SGRL_HAND_OVER_NEAREST_READING or SGRL_HAND_OVER_BLOCKED_WAY");
+  out.arbitration.handOver = static_cast<sgrl::HandOverRule>(in.hand_over);
   return SGRL_OK;
 }
 
@@ -78,36 +87,47 @@ sgrl_agent_state toState(const sgrl::AgentState& in) {
   return out;
 }
 
+/// Writes every field of the C def from `from`, and the stamp.
+sgrl_status fillDef(const char* call, const sgrl::AgentDef& from, sgrl_agent_def* def) {
+  return sgrl::plugin::guarded(call, [&] {
+    SGRL_REQUIRE_POINTER(call, def);
+    *def = sgrl_agent_def{};
+    def->x = from.pose.x;
+    def->y = from.pose.y;
+    def->theta = from.pose.theta;
+    def->radius = from.robot.radius;
+    def->wheel_radius = from.robot.wheelRadius;
+    def->track_width = from.robot.trackWidth;
+    def->decision_interval = from.robot.decisionInterval;
+    def->safe_distance = from.arbitration.safeDistance;
+    def->release_margin = from.arbitration.releaseMargin;
+    def->subgoal_tolerance = from.arbitration.subgoalTolerance;
+    def->final_goal_tolerance = from.arbitration.finalGoalTolerance;
+    def->stuck_seconds = from.stuckSeconds;
+    def->stuck_radius = from.stuckRadius;
+    def->lane_offset = from.laneOffset;
+    def->look_ahead_margin = from.lookAheadMargin;
+    def->user_data = from.userData;
+    def->use_obstacle_avoidance = from.useObstacleAvoidance ? 1 : 0;
+    def->replan_when_stuck = from.replanWhenStuck ? 1 : 0;
+    def->straighten_plan = from.straightenPlan ? 1 : 0;
+    def->look_ahead = from.lookAhead ? 1 : 0;
+    def->hand_over = static_cast<std::int32_t>(from.arbitration.handOver);
+    def->stamp = SGRL_DEF_STAMP;
+    return SGRL_OK;
+  });
+}
+
 }  // namespace
 
 extern "C" {
 
 sgrl_status sgrl_agent_def_default(sgrl_agent_def* def) {
-  constexpr const char* call = "sgrl_agent_def_default";
-  return sgrl::plugin::guarded(call, [&] {
-    SGRL_REQUIRE_POINTER(call, def);
-    const sgrl::AgentDef defaults;
-    *def = sgrl_agent_def{};
-    def->x = defaults.pose.x;
-    def->y = defaults.pose.y;
-    def->theta = defaults.pose.theta;
-    def->radius = defaults.robot.radius;
-    def->wheel_radius = defaults.robot.wheelRadius;
-    def->track_width = defaults.robot.trackWidth;
-    def->decision_interval = defaults.robot.decisionInterval;
-    def->safe_distance = defaults.arbitration.safeDistance;
-    def->release_margin = defaults.arbitration.releaseMargin;
-    def->subgoal_tolerance = defaults.arbitration.subgoalTolerance;
-    def->final_goal_tolerance = defaults.arbitration.finalGoalTolerance;
-    def->stuck_seconds = defaults.stuckSeconds;
-    def->stuck_radius = defaults.stuckRadius;
-    def->lane_offset = defaults.laneOffset;
-    def->user_data = defaults.userData;
-    def->use_obstacle_avoidance = defaults.useObstacleAvoidance ? 1 : 0;
-    def->replan_when_stuck = defaults.replanWhenStuck ? 1 : 0;
-    def->stamp = SGRL_DEF_STAMP;
-    return SGRL_OK;
-  });
+  return fillDef("sgrl_agent_def_default", sgrl::AgentDef{}, def);
+}
+
+sgrl_status sgrl_agent_def_tight_spaces(sgrl_agent_def* def) {
+  return fillDef("sgrl_agent_def_tight_spaces", sgrl::tightSpacesAgentDef(), def);
 }
 
 sgrl_status sgrl_agent_add(sgrl_world* world, const sgrl_agent_def* def, sgrl_agent_id* out) {

@@ -353,6 +353,10 @@ static void test_misuse(sgrl_world* world, sgrl_world* other_world) {
   def.radius = 0.0;
   CHECK_REFUSED(sgrl_agent_add(world, &def, &npc), SGRL_ERROR_INVALID_ARGUMENT, "sgrl_agent_add");
   def.radius = 0.3;
+  def.hand_over = 7; /* no such rule */
+  CHECK_REFUSED(sgrl_agent_add(world, &def, &npc), SGRL_ERROR_INVALID_ARGUMENT, "sgrl_agent_add");
+  def.hand_over = SGRL_HAND_OVER_NEAREST_READING;
+  CHECK_REFUSED(sgrl_agent_def_tight_spaces(NULL), SGRL_ERROR_INVALID_ARGUMENT, "sgrl_agent_def_tight_spaces");
   def.x = -5.0; /* outside the map */
   CHECK_REFUSED(sgrl_agent_add(world, &def, &npc), SGRL_ERROR_INVALID_ARGUMENT, "sgrl_agent_add");
   def.x = 0.5; /* on the office's outer wall */

@@ -65,20 +65,22 @@ TEST(PluginVsNavWorld, TheSameCallsGiveTheSameBitsEveryStep) {
 
   struct Route {
     double x, y, goalX, goalY;
+    bool tight;  // tightSpacesAgentDef / sgrl_agent_def_tight_spaces instead of the paper's agent
   };
-  const Route routes[] = {{3.5, 3.5, 46.3, 46.6},
-                          {16.5, 18.5, 5.5, 44.5},
-                          {44.5, 5.5, 15.5, 35.5},
-                          {24.5, 44.5, 32.5, 17.5},
-                          {5.5, 25.5, 44.5, 25.5}};
+  const Route routes[] = {{3.5, 3.5, 46.3, 46.6, false},  {16.5, 18.5, 5.5, 44.5, false},
+                          {44.5, 5.5, 15.5, 35.5, false}, {24.5, 44.5, 32.5, 17.5, false},
+                          {5.5, 25.5, 44.5, 25.5, false}, {44.5, 44.5, 3.5, 10.5, true}};
   std::vector<AgentId> cppAgents;
   std::vector<sgrl_agent_id> cAgents;
   for (std::size_t i = 0; i < std::size(routes); ++i) {
     const Route& r = routes[i];
-    Result<AgentId> id = cpp.addAgent(agentAt(r.x, r.y, 0.25 * static_cast<double>(i), 7 + i));
+    AgentDef cppDef = r.tight ? tightSpacesAgentDef() : AgentDef{};
+    cppDef.pose = {r.x, r.y, 0.25 * static_cast<double>(i)};
+    cppDef.userData = 7 + i;
+    Result<AgentId> id = cpp.addAgent(cppDef);
     ASSERT_TRUE(id.ok()) << id.message();
     sgrl_agent_def def;
-    ASSERT_EQ(sgrl_agent_def_default(&def), SGRL_OK);
+    ASSERT_EQ(r.tight ? sgrl_agent_def_tight_spaces(&def) : sgrl_agent_def_default(&def), SGRL_OK);
     def.x = r.x;
     def.y = r.y;
     def.theta = 0.25 * static_cast<double>(i);
@@ -181,6 +183,49 @@ TEST(PluginVsNavWorld, TheSameCallsGiveTheSameBitsEveryStep) {
   EXPECT_GE(arrived, 3) << "most of the office routes end within the 2000 frames (about 240 s)";
   std::printf("plugin vs NavWorld: %zu events, %d of %zu arrived, the same bits throughout\n", eventsSeen, arrived,
               std::size(routes));
+}
+
+/// The C def's fields, read back into C++ names, equal `from`'s.
+void expectFilledFrom(const sgrl_agent_def& c, const AgentDef& from) {
+  EXPECT_EQ(c.stamp, SGRL_DEF_STAMP);
+  EXPECT_EQ(c.x, from.pose.x);
+  EXPECT_EQ(c.theta, from.pose.theta);
+  EXPECT_EQ(c.radius, from.robot.radius);
+  EXPECT_EQ(c.wheel_radius, from.robot.wheelRadius);
+  EXPECT_EQ(c.track_width, from.robot.trackWidth);
+  EXPECT_EQ(c.decision_interval, from.robot.decisionInterval);
+  EXPECT_EQ(c.safe_distance, from.arbitration.safeDistance);
+  EXPECT_EQ(c.release_margin, from.arbitration.releaseMargin);
+  EXPECT_EQ(c.subgoal_tolerance, from.arbitration.subgoalTolerance);
+  EXPECT_EQ(c.final_goal_tolerance, from.arbitration.finalGoalTolerance);
+  EXPECT_EQ(c.hand_over, static_cast<int>(from.arbitration.handOver));
+  EXPECT_EQ(c.stuck_seconds, from.stuckSeconds);
+  EXPECT_EQ(c.stuck_radius, from.stuckRadius);
+  EXPECT_EQ(c.lane_offset, from.laneOffset);
+  EXPECT_EQ(c.look_ahead_margin, from.lookAheadMargin);
+  EXPECT_EQ(c.look_ahead != 0, from.lookAhead);
+  EXPECT_EQ(c.straighten_plan != 0, from.straightenPlan);
+  EXPECT_EQ(c.use_obstacle_avoidance != 0, from.useObstacleAvoidance);
+  EXPECT_EQ(c.replan_when_stuck != 0, from.replanWhenStuck);
+  EXPECT_EQ(c.user_data, from.userData);
+}
+
+TEST(PluginVsNavWorld, DefFillsAreTheCppDefaults) {
+  sgrl_agent_def def;
+  ASSERT_EQ(sgrl_agent_def_default(&def), SGRL_OK);
+  expectFilledFrom(def, AgentDef{});
+  ASSERT_EQ(sgrl_agent_def_tight_spaces(&def), SGRL_OK);
+  expectFilledFrom(def, tightSpacesAgentDef());
+  EXPECT_NE(tightSpacesAgentDef().lookAhead, AgentDef{}.lookAhead) << "the two fills differ";
+  sgrl_world_def world;
+  ASSERT_EQ(sgrl_world_def_default(&world), SGRL_OK);
+  const NavWorldDef cpp;
+  EXPECT_EQ(world.fixed_step_seconds, cpp.fixedStepSeconds);
+  EXPECT_EQ(world.max_fixed_steps, cpp.maxFixedStepsPerCall);
+  EXPECT_EQ(world.snap_radius, cpp.snapRadius);
+  EXPECT_EQ(world.decision_workers, cpp.decisionWorkers);
+  EXPECT_EQ(world.stagger_decisions != 0, cpp.staggerDecisions);
+  EXPECT_EQ(world.stamp, SGRL_DEF_STAMP);
 }
 
 TEST(PluginVsNavWorld, FindPathLengthsAreGridAStarLengths) {

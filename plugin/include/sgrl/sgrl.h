@@ -160,8 +160,14 @@ typedef enum sgrl_policy_kind {
   SGRL_POLICY_OBSTACLE_AVOIDING = 1    /* OA */
 } sgrl_policy_kind;
 
-/** An agent's settings. Fill with sgrl_agent_def_default, then set x, y, theta (and any
- * other field); a def it never filled is refused. */
+typedef enum sgrl_hand_over {
+  SGRL_HAND_OVER_NEAREST_READING = 0, /* paper Fig. 5: OA acts while the nearest reading is below D_sa */
+  SGRL_HAND_OVER_BLOCKED_WAY = 1      /* ... and the straight way to the subgoal is not clear */
+} sgrl_hand_over;
+
+/** An agent's settings. Fill with sgrl_agent_def_default (the paper's agent) or
+ * sgrl_agent_def_tight_spaces, then set x, y, theta (and any other field); a def neither
+ * filled is refused. */
 typedef struct sgrl_agent_def {
   double x;                       /* start, world units; inside the map, the disk on free ground */
   double y;                       /* start, world units */
@@ -177,11 +183,14 @@ typedef struct sgrl_agent_def {
   double stuck_seconds;           /* s without progress that count as stuck; finite, > 0 (10) */
   double stuck_radius;            /* world units an agent must leave to count as progress; finite, > 0 (1.25) */
   double lane_offset;             /* world units intermediate subgoals move right of travel (left if < 0); 0 */
+  double look_ahead_margin;       /* clearance look_ahead keeps, world units; finite, >= 0 (0.05) */
   uint64_t user_data;             /* handed back in the agent's events and state (0) */
   int32_t use_obstacle_avoidance; /* 0: the SA policy alone drives it (the paper's baseline); default 1 */
   int32_t replan_when_stuck;      /* non-zero: plan again once when stuck before stopping; default 1 */
-  uint32_t stamp;                 /* SGRL_DEF_STAMP, set by sgrl_agent_def_default: do not set it by hand */
-  uint32_t reserved;              /* 0 */
+  int32_t straighten_plan;        /* non-zero: drop subgoals a straight free leg can skip; default 0 */
+  int32_t look_ahead;             /* non-zero: check each action's whole move before taking it; default 0 */
+  int32_t hand_over;              /* SGRL_HAND_OVER_*: when OA may act (NEAREST_READING) */
+  uint32_t stamp;                 /* SGRL_DEF_STAMP, set by the sgrl_agent_def_* fills: do not set it by hand */
 } sgrl_agent_def;
 
 /** An agent, read by value. */
@@ -209,8 +218,13 @@ typedef struct sgrl_agent_state {
   uint64_t user_data;          /* the def's */
 } sgrl_agent_state;
 
-/** Fills every field of def with its default (stamp included). INVALID_ARGUMENT if NULL. */
+/** Fills every field of def with its default, the paper's agent (stamp included). */
 SGRL_API sgrl_status sgrl_agent_def_default(sgrl_agent_def* def);
+/** Fills def for levels whose corridors and doors are a few agent widths across (a 0.3 m
+ * robot in a building baked in metres, an NPC of a third of a tile): the defaults with
+ * look_ahead on (margin 0), straighten_plan on, SGRL_HAND_OVER_BLOCKED_WAY and
+ * subgoal_tolerance 0.5 (docs/real-scale.md). */
+SGRL_API sgrl_status sgrl_agent_def_tight_spaces(sgrl_agent_def* def);
 /** Adds an idle agent; *out receives its handle (null on failure). Errors: NULL, an
  * unfilled def, NaN, a field outside its limits (named), a centre outside the map or a
  * disk overlapping the map, an obstacle or another agent (named). */

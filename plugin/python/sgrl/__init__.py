@@ -15,7 +15,7 @@ from ._native import ABI_VERSION, lib as _lib
 from .errors import (BadAssetError, BufferTooSmallError, InternalError, InvalidArgumentError, IoError,
                      OutOfMemoryError, SgrlError, StaleHandleError, Status)
 from .world import (AGENT_SETTINGS, WORLD_SETTINGS, Action, Agent, AgentState, AgentStatus, BodyKind, Event,
-                    EventKind, Obstacle, Path, PathResult, Policy, StepInfo, World)
+                    EventKind, HandOver, Obstacle, Path, PathResult, Policy, StepInfo, World)
 
 __version__ = _lib.sgrl_version().decode()
 
@@ -27,7 +27,7 @@ def status_string(status):
 
 __all__ = [
     "ABI_VERSION", "AGENT_SETTINGS", "WORLD_SETTINGS", "Action", "Agent", "AgentState", "AgentStatus",
-    "BadAssetError", "BodyKind", "BufferTooSmallError", "Event", "EventKind", "InternalError",
+    "BadAssetError", "BodyKind", "BufferTooSmallError", "Event", "EventKind", "HandOver", "InternalError",
     "InvalidArgumentError", "IoError", "Obstacle", "OutOfMemoryError", "Path", "PathResult", "Policy",
     "SgrlError", "StaleHandleError", "Status", "StepInfo", "World", "status_string",
 ]

@@ -44,8 +44,9 @@ class AgentDef(ctypes.Structure):
     _fields_ = [(name, c_double) for name in (
         "x", "y", "theta", "radius", "wheel_radius", "track_width", "decision_interval", "safe_distance",
         "release_margin", "subgoal_tolerance", "final_goal_tolerance", "stuck_seconds", "stuck_radius",
-        "lane_offset")] + [("user_data", c_uint64), ("use_obstacle_avoidance", c_int32),
-                           ("replan_when_stuck", c_int32), ("stamp", c_uint32), ("reserved", c_uint32)]
+        "lane_offset", "look_ahead_margin")] + [("user_data", c_uint64)] + [(name, c_int32) for name in (
+            "use_obstacle_avoidance", "replan_when_stuck", "straighten_plan", "look_ahead", "hand_over")] + [
+                ("stamp", c_uint32)]
 
 
 class AgentState(ctypes.Structure):
@@ -83,6 +84,7 @@ _CALLS = {
     "sgrl_world_get_step_info": [World_p, _P(StepInfo)],
     "sgrl_world_get_counts": [World_p, _P(c_size_t), _P(c_size_t)],
     "sgrl_agent_def_default": [_P(AgentDef)],
+    "sgrl_agent_def_tight_spaces": [_P(AgentDef)],
     "sgrl_agent_add": [World_p, _P(AgentDef), _P(AgentId)],
     "sgrl_agent_remove": [World_p, AgentId],
     "sgrl_agent_set_goal": [World_p, AgentId, c_double, c_double],

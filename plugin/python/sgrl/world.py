@@ -51,6 +51,11 @@ class BodyKind(enum.IntEnum):
     AGENT = 3
 
 
+class HandOver(enum.IntEnum):
+    NEAREST_READING = 0
+    BLOCKED_WAY = 1
+
+
 class PathResult(enum.IntEnum):
     FOUND = 0
     START_BLOCKED = 1
@@ -119,7 +124,7 @@ class Path:
 
 # The settings add_agent takes by keyword: the fields of sgrl_agent_def but the pose and stamp.
 AGENT_SETTINGS = tuple(name for name, _ in _native.AgentDef._fields_
-                       if name not in ("x", "y", "theta", "stamp", "reserved"))
+                       if name not in ("x", "y", "theta", "stamp"))
 WORLD_SETTINGS = tuple(name for name, _ in _native.WorldDef._fields_ if name != "stamp")
 
 
@@ -228,11 +233,16 @@ class World:
         return self._counts()[1]
 
     # --- agents and obstacles --------------------------------------------------------------
-    def add_agent(self, x, y, theta=0.0, **settings):
-        """An idle agent at (x, y) heading theta; settings are sgrl_agent_def fields
-        (radius, safe_distance, user_data, use_obstacle_avoidance, ...; AGENT_SETTINGS)."""
+    def add_agent(self, x, y, theta=0.0, preset="paper", **settings):
+        """An idle agent at (x, y) heading theta. preset "paper" (sgrl_agent_def_default)
+        or "tight" (sgrl_agent_def_tight_spaces: corridors a few agent widths across);
+        settings are sgrl_agent_def fields over it (radius, safe_distance, user_data,
+        look_ahead, hand_over, ...; AGENT_SETTINGS)."""
+        fills = {"paper": lib.sgrl_agent_def_default, "tight": lib.sgrl_agent_def_tight_spaces}
+        if preset not in fills:
+            raise ValueError(f"World.add_agent: preset {preset!r} is neither 'paper' nor 'tight'")
         agent_def = _native.AgentDef()
-        check(lib.sgrl_agent_def_default(ctypes.byref(agent_def)))
+        check(fills[preset](ctypes.byref(agent_def)))
         agent_def.x, agent_def.y, agent_def.theta = x, y, theta
         _fill(agent_def, settings, AGENT_SETTINGS, "World.add_agent")
         handle = _native.AgentId()

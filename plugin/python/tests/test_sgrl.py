@@ -56,6 +56,27 @@ class WorldTest(unittest.TestCase):
             self.assertEqual(goal_events[npc], 1)
             self.assertEqual(state.subgoal_index, state.subgoal_count)
 
+    def test_a_tight_spaces_agent_straightens_its_plan_and_arrives(self):
+        start, goal = ROUTES[0]
+        paper = self.world.add_agent(*start)
+        paper.set_goal(*goal)
+        paper_plan = paper.path()
+        paper.remove()
+        tight = self.world.add_agent(*start, preset="tight")
+        tight.set_goal(*goal)
+        # Straightening only drops subgoals: the tight plan is a subsequence of the paper's.
+        plan = tight.path()
+        self.assertLessEqual(len(plan), len(paper_plan))
+        remaining = iter(paper_plan)
+        self.assertTrue(all(point in remaining for point in plan))
+        for _ in range(60 * 300):
+            self.world.step(1 / 60)
+            if tight.state().status != sgrl.AgentStatus.MOVING:
+                break
+        self.assertEqual(tight.state().status, sgrl.AgentStatus.ARRIVED)
+        with self.assertRaises(ValueError):
+            self.world.add_agent(5.5, 5.5, preset="roomy")
+
     def test_the_plan_ends_at_the_goal_and_its_remaining_distance_is_its_length(self):
         start, goal = ROUTES[0]
         npc = self.world.add_agent(*start)
