@@ -33,13 +33,34 @@ if(SGRL_SDL_GAME)
   add_executable(sdl_game sdl_game/main.cpp sdl_game/view.cpp sdl_game/screenshot.cpp)
   target_link_libraries(sdl_game PRIVATE sgrl::runtime sgrl_warnings SDL2::SDL2)
   if(TARGET sgrl AND SGRL_BUILD_TESTS)
-    # 900 frames (15 s) headless on the office: the screenshot is checked by its pixels and
-    # the log for an arrival and no overlap (samples/sdl_game/check.py).
+    # 900 frames (30 s) headless on the office: the screenshot is checked by its pixels and
+    # the log for an arrival and no overlap (samples/check_game.py).
     find_package(Python3 REQUIRED COMPONENTS Interpreter)
-    add_test(NAME samples.sdl_game COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/sdl_game/check.py"
-      $<TARGET_FILE:sdl_game> ${office_nav} ${CMAKE_CURRENT_BINARY_DIR}/sdl_game_work)
-    set_tests_properties(samples.sdl_game PROPERTIES FIXTURES_REQUIRED office_nav)
+    set(shot "${CMAKE_CURRENT_BINARY_DIR}/games/sdl_game.png")
+    add_test(NAME samples.sdl_game COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/check_game.py" "${shot}"
+      -- $<TARGET_FILE:sdl_game> ${office_nav} --frames 900 --screenshot "${shot}")
+    set_tests_properties(samples.sdl_game PROPERTIES FIXTURES_REQUIRED office_nav LABELS sample TIMEOUT 300)
   endif()
+endif()
+
+# The LÖVE game (issue 15): Lua through the C plugin and LuaJIT's FFI, run under xvfb-run
+# for 900 frames and checked as the SDL game. `make deps` installs love and xvfb.
+option(SGRL_LOVE_GAME "Test samples/love (needs Debian's love and xvfb)" ON)
+if(SGRL_LOVE_GAME AND TARGET sgrl AND SGRL_BUILD_TESTS)
+  find_program(LOVE_PROGRAM love)
+  find_program(XVFB_RUN xvfb-run)
+  if(NOT LOVE_PROGRAM OR NOT XVFB_RUN)
+    message(FATAL_ERROR "samples/love's test needs love and xvfb-run: install Debian's love and xvfb (make deps "
+                        "does), or configure with -DSGRL_LOVE_GAME=OFF")
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  set(shot "${CMAKE_CURRENT_BINARY_DIR}/games/love.png")
+  add_test(NAME samples.love COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/check_game.py" "${shot}"
+    -- ${XVFB_RUN} -a -s "-screen 0 1024x1024x24" ${LOVE_PROGRAM} "${CMAKE_CURRENT_SOURCE_DIR}/love" ${office_nav}
+    --frames 900 --screenshot "${shot}")
+  # Label "sample": not under the sanitizers (love itself is not instrumented).
+  set_tests_properties(samples.love PROPERTIES FIXTURES_REQUIRED office_nav TIMEOUT 300 LABELS sample
+    ENVIRONMENT "SGRL_PLUGIN_LIBRARY=$<TARGET_FILE:sgrl_plugin>")
 endif()
 
 # The building sample, quick (3 routes), when the shared maps are there: in the paper's

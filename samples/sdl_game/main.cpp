@@ -143,7 +143,8 @@ bool overlapsSomething(const Game& game, const NpcView& npc) {
     if (std::hypot(ex, ey) < npc.radius - kSlack) return true;
   }
   for (const NpcView& other : game.npcs)
-    if (&other != &npc && std::hypot(other.x - npc.x, other.y - npc.y) < npc.radius + other.radius - kSlack) return true;
+    if (&other != &npc && std::hypot(other.x - npc.x, other.y - npc.y) < npc.radius + other.radius - kSlack)
+      return true;
   return false;
 }
 
@@ -297,9 +298,8 @@ int main(int argc, char** argv) {
       SDL_RenderPresent(renderer);
     }
   }
-  std::printf("npcs %zu, arrived %zu, stuck %zu, blocked moves %zu, overlaps %zu, %.1f s simulated\n",
-              game.npcs.size(), game.arrived, game.stuck, game.blockedMoves, game.overlaps,
-              game.world->simulatedSeconds());
+  std::printf("npcs %zu, arrived %zu, stuck %zu, blocked moves %zu, overlaps %zu, %.1f s simulated\n", game.npcs.size(),
+              game.arrived, game.stuck, game.blockedMoves, game.overlaps, game.world->simulatedSeconds());
   SDL_DestroyRenderer(renderer);
   SDL_DestroyWindow(window);
   SDL_Quit();

@@ -89,7 +89,8 @@ void LevelView::draw(const sgrl::NavWorld& world, const std::vector<Box>& boxes,
     drawDisc({npc.x, npc.y}, npc.radius, flashing ? npc.flash : kNpcColour);
     // The heading: a short dark line from the centre to the rim.
     const SDL_Point c = toScreen({npc.x, npc.y});
-    const SDL_Point rim = toScreen({npc.x + std::cos(npc.heading) * npc.radius, npc.y + std::sin(npc.heading) * npc.radius});
+    const SDL_Point rim =
+        toScreen({npc.x + std::cos(npc.heading) * npc.radius, npc.y + std::sin(npc.heading) * npc.radius});
     SDL_SetRenderDrawColor(renderer_, 20, 20, 20, 255);
     SDL_RenderDrawLine(renderer_, c.x, c.y, rim.x, rim.y);
   }

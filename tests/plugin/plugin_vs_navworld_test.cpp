@@ -263,5 +263,42 @@ TEST(PluginVsNavWorld, FindPathLengthsAreGridAStarLengths) {
   EXPECT_GT(found, 100) << "most random pairs of the office are connected (after snapping)";
 }
 
+TEST(PluginVsNavWorld, MapCellsAreTheLevelsGridAndTheWorldsPlanningGrid) {
+  const std::shared_ptr<const NavAsset> office = officeAsset();
+  ASSERT_NE(office, nullptr);
+  const std::vector<std::uint8_t> bytes = office->serialize();
+  CWorld c;
+  ASSERT_EQ(sgrl_world_create_from_memory(bytes.data(), bytes.size(), &c.world), SGRL_OK) << sgrl_last_error();
+  sgrl_map_info info{};
+  EXPECT_C_OK(sgrl_world_get_map_info(c.world, &info));
+  const Grid& grid = office->grid();
+  EXPECT_EQ(info.width, grid.width());
+  EXPECT_EQ(info.height, grid.height());
+  EXPECT_EQ(info.cell_size, grid.cellSize());
+  EXPECT_EQ(info.origin_x, grid.origin().x);
+  EXPECT_EQ(info.origin_y, grid.origin().y);
+  const std::pair<sgrl_map_layer, const Grid*> layers[] = {{SGRL_MAP_BLOCKED, &grid},
+                                                           {SGRL_MAP_PLANNING, &office->planningGrid()}};
+  for (const auto& [layer, truth] : layers) {
+    std::size_t count = 0;
+    EXPECT_C_OK(sgrl_world_get_map_cells(c.world, layer, nullptr, 0, &count));
+    ASSERT_EQ(count, grid.cellCount());
+    std::vector<std::uint8_t> cells(count - 1);
+    EXPECT_EQ(sgrl_world_get_map_cells(c.world, layer, cells.data(), cells.size(), &count),
+              SGRL_ERROR_BUFFER_TOO_SMALL);
+    cells.resize(count, 7);
+    EXPECT_C_OK(sgrl_world_get_map_cells(c.world, layer, cells.data(), cells.size(), &count));
+    std::size_t differences = 0;
+    for (int y = 0; y < grid.height(); ++y)
+      for (int x = 0; x < grid.width(); ++x)
+        differences += cells[static_cast<std::size_t>(y * grid.width() + x)] != (truth->blocked(x, y) ? 1 : 0);
+    EXPECT_EQ(differences, 0u) << "layer " << layer;
+  }
+  EXPECT_EQ(sgrl_world_get_map_cells(c.world, 5, nullptr, 0, nullptr), SGRL_ERROR_INVALID_ARGUMENT);
+  std::size_t count = 0;
+  EXPECT_EQ(sgrl_world_get_map_cells(c.world, 5, nullptr, 0, &count), SGRL_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(sgrl_last_error()).find("layer 5"), std::string::npos) << sgrl_last_error();
+}
+
 }  // namespace
 }  // namespace sgrl::test

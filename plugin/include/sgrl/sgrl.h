@@ -301,6 +301,32 @@ SGRL_API sgrl_status sgrl_world_get_events(const sgrl_world* world, sgrl_event* 
 SGRL_API sgrl_status sgrl_world_get_moved_agents(const sgrl_world* world, sgrl_agent_id* agents, size_t capacity,
                                                  size_t* count);
 
+/* ---- the map ------------------------------------------------------------------------- */
+
+/** The level's grid: enough to draw it. */
+typedef struct sgrl_map_info {
+  int32_t width;    /* cells */
+  int32_t height;   /* cells */
+  double cell_size; /* world units per cell */
+  double origin_x;  /* world position of the lower-left corner of cell (0, 0) */
+  double origin_y;
+} sgrl_map_info;
+
+/** Which cells sgrl_world_get_map_cells reports as blocked. */
+typedef enum sgrl_map_layer {
+  SGRL_MAP_BLOCKED = 0, /* the level's walls */
+  SGRL_MAP_PLANNING = 1 /* the walls, the alert cells and the cells of obstacles written into planning */
+} sgrl_map_layer;
+
+/** The grid's size, cell size and origin. */
+SGRL_API sgrl_status sgrl_world_get_map_info(const sgrl_world* world, sgrl_map_info* out);
+/** One byte per cell (1 blocked, 0 free), row y = 0 (the bottom row) first, x left to right
+ * within a row: width x height bytes. Count protocol: *count is set to width x height;
+ * with capacity too small nothing is written and SGRL_ERROR_BUFFER_TOO_SMALL is returned
+ * (cells may be NULL with capacity 0 to ask for the count). */
+SGRL_API sgrl_status sgrl_world_get_map_cells(const sgrl_world* world, int32_t layer, uint8_t* cells, size_t capacity,
+                                              size_t* count);
+
 /* ---- path queries -------------------------------------------------------------------------- */
 
 typedef enum sgrl_path_result {
