@@ -17,7 +17,7 @@ sgrl_status addObstacle(const char* call, sgrl_world* world, const sgrl::Obstacl
   SGRL_REQUIRE_FINITE(call, cx);
   SGRL_REQUIRE_FINITE(call, cy);
   SGRL_REQUIRE_FINITE(call, angle);
-  sgrl::Result<sgrl::ObstacleId> added = world->world.addObstacle(shape, {{cx, cy}, angle});
+  sgrl::Result<sgrl::ObstacleId> added = world->world.addObstacle(shape, {{cx, cy}, angle}, world->obstaclePlanning);
   if (!added) return failFrom(call, added.error());
   *out = sgrl::plugin::toC(*added);
   return SGRL_OK;
@@ -26,6 +26,20 @@ sgrl_status addObstacle(const char* call, sgrl_world* world, const sgrl::Obstacl
 }  // namespace
 
 extern "C" {
+
+sgrl_status sgrl_world_set_obstacle_planning(sgrl_world* world, int32_t planning) {
+  constexpr const char* call = "sgrl_world_set_obstacle_planning";
+  return sgrl::plugin::guarded(call, [&] {
+    SGRL_REQUIRE_POINTER(call, world);
+    if (planning != SGRL_OBSTACLE_SENSED_ONLY && planning != SGRL_OBSTACLE_REPAIR)
+      return sgrl::plugin::fail(SGRL_ERROR_INVALID_ARGUMENT,
+                                std::string(call) + ": planning " + std::to_string(planning) +
+                                    " is not valid; pass SGRL_OBSTACLE_SENSED_ONLY (0) or SGRL_OBSTACLE_REPAIR (1)");
+    world->obstaclePlanning =
+        planning == SGRL_OBSTACLE_REPAIR ? sgrl::ObstaclePlanning::Repair : sgrl::ObstaclePlanning::SensedOnly;
+    return SGRL_OK;
+  });
+}
 
 sgrl_status sgrl_obstacle_add_box(sgrl_world* world, double cx, double cy, double half_w, double half_h, double angle,
                                   sgrl_obstacle_id* out) {

@@ -17,6 +17,8 @@ struct sgrl_world {
   std::vector<sgrl_event> events;          ///< of the last step, converted
   std::vector<sgrl_agent_id> movedAgents;  ///< of the last step, converted
   sgrl_step_info stepInfo{};               ///< of the last step
+  /// How obstacles added from now on enter planning (sgrl_world_set_obstacle_planning).
+  sgrl::ObstaclePlanning obstaclePlanning = sgrl::ObstaclePlanning::SensedOnly;
   // Path-query scratch: a world is used from one thread at a time (docs/c-api.md).
   mutable sgrl::NavQueryWorkspace query;
   mutable sgrl::GridPath path;

@@ -3,6 +3,8 @@
 --   left click   set the selected NPC's goal (click on an NPC to select it)
 --   right click  drop a box
 --   N            spawn 10 NPCs with random goals
+--   R            toggle re-planning of stuck NPCs (those spawned from then on) and repair
+--                (boxes dropped from then on are written into planning)
 --   space        pause;  Esc quits
 -- Usage: love samples/love LEVEL.nav [--frames N --screenshot out.png]
 -- With --frames: N frames of 1/30 s with scripted input, the last one saved with LÖVE's
@@ -15,6 +17,7 @@ local game = {
   npcs = {},           -- {id, x, y, heading, radius, selected, flashUntil}
   boxes = {},          -- {x, y, half}
   paused = false,
+  replan = true,
   arrived = 0, stuck = 0, blocked = 0, overlaps = 0,
   frame = 0,
   frames = 0,          -- 0: interactive
@@ -78,6 +81,7 @@ local function spawnNpc(x, y, gx, gy)
   sgrl.check(C.sgrl_agent_def_default(def), "agent def")
   def.x, def.y = x, y
   def.user_data = #game.npcs + 1
+  def.replan_when_stuck = game.replan and 1 or 0
   local id = ffi.new("sgrl_agent_id")
   if C.sgrl_agent_add(world, def, id) ~= 0 then
     print("spawn refused: " .. ffi.string(C.sgrl_last_error()))
@@ -180,6 +184,7 @@ function love.load(args)
   local out = ffi.new("sgrl_world*[1]")
   sgrl.check(C.sgrl_world_create(level, out), "loading " .. level)
   world = ffi.gc(out[0], C.sgrl_world_destroy)
+  sgrl.check(C.sgrl_world_set_obstacle_planning(world, 1), "obstacle planning")  -- repair on, as R shows
   map = ffi.new("sgrl_map_info")
   sgrl.check(C.sgrl_world_get_map_info(world, map), "map info")
   blockedCells, planningCells = readCells(sgrl.MAP_BLOCKED), readCells(sgrl.MAP_PLANNING)
@@ -305,6 +310,11 @@ end
 function love.keypressed(key)
   if key == "escape" then love.event.quit(0) end
   if key == "space" then game.paused = not game.paused end
+  if key == "r" then
+    game.replan = not game.replan
+    sgrl.check(C.sgrl_world_set_obstacle_planning(world, game.replan and 1 or 0), "obstacle planning")
+    print("re-planning and repair " .. (game.replan and "on" or "off"))
+  end
   if key == "n" then
     for _ = 1, 10 do
       local x, y = randomFreePoint()

@@ -58,6 +58,7 @@ int sgrl_agent_set_goal(sgrl_world* world, sgrl_agent_id agent, double x, double
 int sgrl_agent_get_state(const sgrl_world* world, sgrl_agent_id agent, sgrl_agent_state* out);
 int sgrl_agent_get_path(const sgrl_world* world, sgrl_agent_id agent, sgrl_point* points, size_t capacity,
                         size_t* count);
+int sgrl_world_set_obstacle_planning(sgrl_world* world, int32_t planning);
 int sgrl_obstacle_add_box(sgrl_world* world, double cx, double cy, double half_w, double half_h, double angle,
                           sgrl_obstacle_id* out);
 ]]

@@ -294,6 +294,26 @@ TEST(PluginVsNavWorld, MapCellsAreTheLevelsGridAndTheWorldsPlanningGrid) {
         differences += cells[static_cast<std::size_t>(y * grid.width() + x)] != (truth->blocked(x, y) ? 1 : 0);
     EXPECT_EQ(differences, 0u) << "layer " << layer;
   }
+  // With repair set, an added box enters planning as it does in the C++ world.
+  EXPECT_EQ(sgrl_world_set_obstacle_planning(c.world, 2), SGRL_ERROR_INVALID_ARGUMENT);
+  EXPECT_C_OK(sgrl_world_set_obstacle_planning(c.world, SGRL_OBSTACLE_REPAIR));
+  sgrl_obstacle_id box{};
+  EXPECT_C_OK(sgrl_obstacle_add_box(c.world, 25.5, 30.0, 1.0, 1.0, 0.0, &box));
+  Result<NavWorld> cpp = NavWorld::create(office);
+  ASSERT_TRUE(cpp.ok());
+  ASSERT_TRUE(cpp->addObstacle(BoxShape{1.0, 1.0}, {{25.5, 30.0}, 0.0}, ObstaclePlanning::Repair).ok());
+  std::size_t cellCount = 0;
+  std::vector<std::uint8_t> repaired(grid.cellCount());
+  EXPECT_C_OK(sgrl_world_get_map_cells(c.world, SGRL_MAP_PLANNING, repaired.data(), repaired.size(), &cellCount));
+  std::size_t differences = 0, changed = 0;
+  for (int y = 0; y < grid.height(); ++y)
+    for (int x = 0; x < grid.width(); ++x) {
+      const std::uint8_t cell = repaired[static_cast<std::size_t>(y * grid.width() + x)];
+      differences += cell != (cpp->planningGrid().blocked(x, y) ? 1 : 0);
+      changed += cell != (office->planningGrid().blocked(x, y) ? 1 : 0);
+    }
+  EXPECT_EQ(differences, 0u);
+  EXPECT_GT(changed, 0u) << "the repaired box shows in the planning layer";
   EXPECT_EQ(sgrl_world_get_map_cells(c.world, 5, nullptr, 0, nullptr), SGRL_ERROR_INVALID_ARGUMENT);
   std::size_t count = 0;
   EXPECT_EQ(sgrl_world_get_map_cells(c.world, 5, nullptr, 0, &count), SGRL_ERROR_INVALID_ARGUMENT);

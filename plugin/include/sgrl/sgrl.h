@@ -252,6 +252,16 @@ SGRL_API sgrl_status sgrl_agent_get_path(const sgrl_world* world, sgrl_agent_id 
  * Errors of add and move: NULL, NaN, zero or negative size, a bad polygon, or an agent
  * overlapped by the new place (nothing changes then). */
 
+/** How an obstacle enters planning; set per world for the obstacles added after it. */
+typedef enum sgrl_obstacle_planning {
+  SGRL_OBSTACLE_SENSED_ONLY = 0, /* the sensors see it, plans do not (paper Figure 7); the default */
+  SGRL_OBSTACLE_REPAIR = 1       /* also written into planning: plans made afterwards go around it */
+} sgrl_obstacle_planning;
+
+/** Obstacles added from now on enter planning this way (SGRL_OBSTACLE_*); those already
+ * added keep theirs. SGRL_ERROR_INVALID_ARGUMENT for NULL or another value. */
+SGRL_API sgrl_status sgrl_world_set_obstacle_planning(sgrl_world* world, int32_t planning);
+
 /** A box centred on (cx, cy), half sizes half_w, half_h (world units, > 0), rotated by angle. */
 SGRL_API sgrl_status sgrl_obstacle_add_box(sgrl_world* world, double cx, double cy, double half_w, double half_h,
                                            double angle, sgrl_obstacle_id* out);
