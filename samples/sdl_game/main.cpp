@@ -13,9 +13,10 @@
 // the last frame, and prints a log that the tests read.
 #include <SDL.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
+#include <cstdlib>
 #include <memory>
 #include <random>
 #include <string>

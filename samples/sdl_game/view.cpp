@@ -1,5 +1,6 @@
 #include "view.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sdl_game {
