@@ -5,6 +5,7 @@
 
 #include "import/import_text.h"
 #include "import/tiled_objects.h"
+#include "import/tiled_tile_shapes.h"
 
 namespace sgrl::tools::detail {
 
@@ -35,14 +36,29 @@ Result<TiledTilesetCollision> loadExternalTileset(const std::string& path, const
 }
 
 Status addTilesetCollision(TiledMapData& map, std::int64_t firstGid, const TiledTilesetCollision& tileset,
-                           const std::string& name, const std::string& source, const std::string& where) {
+                           const std::string& source, const std::string& where) {
   if (firstGid < 1 || firstGid > kTiledGidMask)
     return importError(source, where, "firstgid " + std::to_string(firstGid) + " is not valid; expected 1 or more");
-  if (tileset.hasShapes) map.tilesetsWithShapes.push_back(name);
-  for (std::uint32_t id : tileset.ids) {
+  const auto gidOf = [&](std::uint32_t id) -> Result<std::uint32_t> {
     const std::int64_t gid = firstGid + id;
     if (gid > kTiledGidMask) return importError(source, where, "tile id " + std::to_string(id) + " is out of range");
-    map.collisionGids.push_back(static_cast<std::uint32_t>(gid));
+    return static_cast<std::uint32_t>(gid);
+  };
+  for (std::uint32_t id : tileset.ids) {
+    auto gid = gidOf(id);
+    if (!gid) return gid.error();
+    map.collisionGids.push_back(*gid);
+  }
+  for (const TiledTileShapes& shapes : tileset.shapes) {
+    auto gid = gidOf(shapes.id);
+    if (!gid) return gid.error();
+    TiledTileShapes placed = shapes;
+    placed.id = *gid;
+    if (!(placed.width > 0.0 && placed.height > 0.0))
+      placed.width = tileset.tileWidth, placed.height = tileset.tileHeight;
+    placed.offsetX = tileset.offsetX;
+    placed.offsetY = tileset.offsetY;
+    map.tileShapes[*gid] = std::move(placed);  // a later tileset claiming the same GID wins, as in Tiled
   }
   return Status::success();
 }
@@ -126,7 +142,7 @@ namespace {
 struct CollisionChoice {
   std::vector<const TiledTileLayer*> tiles;
   std::vector<const TiledObjectLayer*> objects;
-  bool onlyCollisionTiles = false;  ///< rule 4: only tileset tiles with the property block
+  bool onlyCollisionTiles = false;  ///< rule 4: only tileset tiles with the property or with shapes block
   std::string what;                 ///< what marks collision, for messages
 };
 
@@ -148,7 +164,8 @@ std::string layerInventory(const TiledMapData& map) {
 std::string howToMarkCollision(const ImportOptions& options) {
   return "mark the walls with a tile or object layer named collision or walls, the bool property '" +
          options.tiledCollisionProperty +
-         "' = true on a layer or on tileset tiles, or choose the layer with --collision-layer NAME";
+         "' = true on a layer or on tileset tiles, shapes drawn on tileset tiles in Tiled's collision editor, or "
+         "choose the layer with --collision-layer NAME";
 }
 
 std::string describeChosen(const CollisionChoice& choice) {
@@ -156,16 +173,6 @@ std::string describeChosen(const CollisionChoice& choice) {
   for (const TiledTileLayer* layer : choice.tiles) names.push_back(layer->name);
   for (const TiledObjectLayer* layer : choice.objects) names.push_back(layer->name);
   return "layer(s) " + quotedList(names);
-}
-
-// Shapes drawn in Tiled's collision editor are the usual way to mark solid tiles; say
-// that they were seen and are not read, rather than let the user wonder.
-std::string collisionEditorNote(const TiledMapData& map, const ImportOptions& options) {
-  if (map.tilesetsWithShapes.empty()) return "";
-  return " (tileset(s) " + quotedList(map.tilesetsWithShapes) +
-         " have shapes drawn in Tiled's collision editor, which are not read yet; give those tiles the bool "
-         "property '" +
-         options.tiledCollisionProperty + "' = true instead)";
 }
 
 template <class Pick>
@@ -197,15 +204,15 @@ Result<CollisionChoice> chooseCollision(const TiledMapData& map, const ImportOpt
     pickLayers(map, choice, [](const std::string&, bool property) { return property; });
     if (found()) choice.what = describeChosen(choice) + " (property '" + options.tiledCollisionProperty + "')";
   }
-  if (!found() && !map.collisionGids.empty()) {
+  if (!found() && (!map.collisionGids.empty() || !map.tileShapes.empty())) {
     for (const auto& layer : map.layers) choice.tiles.push_back(&layer);
     choice.onlyCollisionTiles = true;
-    choice.what = "tileset tiles with property '" + options.tiledCollisionProperty + "'";
+    choice.what = "tileset tiles with property '" + options.tiledCollisionProperty + "' or collision-editor shapes";
   }
   if (!found() && !choice.onlyCollisionTiles)
-    return importError(source, "collision",
-                       "nothing marks which cells are blocked (" + layerInventory(map) + "); " +
-                           howToMarkCollision(options) + collisionEditorNote(map, options));
+    return importError(
+        source, "collision",
+        "nothing marks which cells are blocked (" + layerInventory(map) + "); " + howToMarkCollision(options));
   if (!options.tiledCollisionObjects.empty() && choice.objects.empty())
     return importError(source, "collision objects",
                        "--collision-objects " + quotedList(options.tiledCollisionObjects) +
@@ -213,6 +220,13 @@ Result<CollisionChoice> chooseCollision(const TiledMapData& map, const ImportOpt
                            ", no object layer; choose the object layer with --collision-layer NAME (" +
                            layerInventory(map) + ")");
   return choice;
+}
+
+bool layerHasShapes(const TiledTileLayer& layer, const TileShapeStamper& shapes) {
+  for (const auto& block : layer.blocks)
+    for (std::uint32_t gid : block.gids)
+      if (shapes.hasShapes(gid)) return true;
+  return false;
 }
 
 }  // namespace
@@ -250,20 +264,27 @@ Result<Grid> buildTiledGrid(TiledMapData map, const ImportOptions& options, cons
   const auto blockTile = [&](std::int64_t column, std::int64_t row) {  // Tiled tile coordinates, rows go down
     grid.setBlocked(static_cast<int>(column - bounds.minX), static_cast<int>(bounds.maxY - 1 - row));
   };
-  for (const TiledTileLayer* layer : choice->tiles)
+  const CellWindow window{bounds.minX, bounds.minY, bounds.maxX, bounds.maxY};
+  TileShapeStamper shapes(map, options.tiledCoverage, source);
+  for (const TiledTileLayer* layer : choice->tiles) {
+    // A layer holding tiles with collision-editor shapes takes its walls from the shapes
+    // (and from tiles with the collision property), not from every tile it holds.
+    const bool byTileCollision = choice->onlyCollisionTiles || layerHasShapes(*layer, shapes);
     for (const auto& block : layer->blocks)
       for (std::int64_t row = 0; row < block.height; ++row)
         for (std::int64_t column = 0; column < block.width; ++column) {
-          const std::uint32_t gid = block.gids[static_cast<std::size_t>(row * block.width + column)];
+          const std::uint32_t rawGid = block.gids[static_cast<std::size_t>(row * block.width + column)];
+          const std::uint32_t gid = rawGid & kTiledGidMask;
           if (gid == 0) continue;
-          if (choice->onlyCollisionTiles &&
-              !std::binary_search(map.collisionGids.begin(), map.collisionGids.end(), gid))
-            continue;
-          blockTile(block.x + column, block.y + row);
+          const std::int64_t x = block.x + column, y = block.y + row;
+          if (!byTileCollision || std::binary_search(map.collisionGids.begin(), map.collisionGids.end(), gid)) {
+            blockTile(x, y);
+          } else if (Status stamped = shapes.stamp(rawGid, x, y, window, blockTile); !stamped) {
+            return stamped.error();
+          }
         }
-  if (Status objects = rasteriseObjectLayers(choice->objects, map, options,
-                                             {bounds.minX, bounds.minY, bounds.maxX, bounds.maxY}, blockTile, source);
-      !objects)
+  }
+  if (Status objects = rasteriseObjectLayers(choice->objects, map, options, window, blockTile, source); !objects)
     return objects.error();
 
   // A level where nothing or everything is a wall is never what the map's author meant.
@@ -272,8 +293,7 @@ Result<Grid> buildTiledGrid(TiledMapData map, const ImportOptions& options, cons
     return importError(source, "collision",
                        choice->what + (blocked == 0 ? " leave every cell free" : " block every cell") + " (" +
                            std::to_string(blocked) + " of " + std::to_string(cells) + " cells blocked; " +
-                           layerInventory(map) + "); " + howToMarkCollision(options) +
-                           collisionEditorNote(map, options));
+                           layerInventory(map) + "); " + howToMarkCollision(options));
   return grid;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 // Format-neutral half of the Tiled importers: decoding layer data (CSV, base64,
-// zlib/gzip/zstd), clearing flip flags, external tilesets, and turning decoded
-// tile layers into a Grid under the collision rule of tiled_import.h.
+// zlib/gzip/zstd), flip flags, external tilesets, and turning decoded tile layers
+// into a Grid under the collision rule of tiled_import.h.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -15,6 +16,10 @@ namespace sgrl::tools::detail {
 
 /// Tiled stores flip/rotation flags in the top 4 bits of a GID.
 constexpr std::uint32_t kTiledGidMask = 0x0FFFFFFFu;
+/// The flip flags of an orthogonal map's tile (the fourth, 0x10000000, is for hexagonal maps).
+constexpr std::uint32_t kTiledFlipHorizontal = 0x80000000u;
+constexpr std::uint32_t kTiledFlipVertical = 0x40000000u;
+constexpr std::uint32_t kTiledFlipDiagonal = 0x20000000u;
 /// Chunk and layer coordinates beyond this are rejected as garbled.
 constexpr std::int64_t kMaxTiledCoordinate = std::int64_t{1} << 30;
 /// An infinite map whose chunks' bounding box exceeds kMinSparseCheckCells cells and
@@ -22,8 +27,8 @@ constexpr std::int64_t kMaxTiledCoordinate = std::int64_t{1} << 30;
 constexpr std::int64_t kMinSparseCheckCells = std::int64_t{1} << 24;
 constexpr std::int64_t kMaxChunkSpanPerCell = 64;
 
-/// A rectangle of tiles in Tiled coordinates (x right, y DOWN), GIDs row by row,
-/// flags already cleared. A finite layer is one block at (0, 0).
+/// A rectangle of tiles in Tiled coordinates (x right, y DOWN), GIDs row by row with
+/// their flip flags (gid & kTiledGidMask is the tile). A finite layer is one block at (0, 0).
 struct TiledBlock {
   std::int64_t x = 0, y = 0, width = 0, height = 0;
   std::vector<std::uint32_t> gids;
@@ -59,14 +64,23 @@ struct TiledObjectLayer {
   std::vector<TiledObject> objects;
 };
 
+/// The collision-editor shapes of one tileset tile, in the pixels of the tile's image
+/// (x right, y down from its top-left corner).
+struct TiledTileShapes {
+  std::uint32_t id = 0;                 ///< local tile id (TiledTilesetCollision) or GID (TiledMapData)
+  double width = 0.0, height = 0.0;     ///< the tile's image, pixels (0: the tileset's tile size)
+  double offsetX = 0.0, offsetY = 0.0;  ///< the tileset's <tileoffset>, pixels
+  std::vector<TiledObject> objects;
+};
+
 struct TiledMapData {
   std::int64_t width = 0, height = 0;          ///< map size in tiles (finite maps)
   std::int64_t tileWidth = 0, tileHeight = 0;  ///< pixels per tile (0 when absent); objects need them
   bool infinite = false;
-  std::vector<TiledTileLayer> layers;           ///< tile layers in document order, groups flattened
-  std::vector<TiledObjectLayer> objectLayers;   ///< object layers in document order, groups flattened
-  std::vector<std::uint32_t> collisionGids;     ///< GIDs of tileset tiles with <property> = true (sorted)
-  std::vector<std::string> tilesetsWithShapes;  ///< tilesets with collision-editor shapes (not read yet)
+  std::vector<TiledTileLayer> layers;                   ///< tile layers in document order, groups flattened
+  std::vector<TiledObjectLayer> objectLayers;           ///< object layers in document order, groups flattened
+  std::vector<std::uint32_t> collisionGids;             ///< GIDs of tileset tiles with <property> = true (sorted)
+  std::map<std::uint32_t, TiledTileShapes> tileShapes;  ///< GID -> the tile's collision-editor shapes
 };
 
 /// How a layer's data is stored.
@@ -75,8 +89,12 @@ struct TiledEncoding {
   std::string compression;  ///< "", "zlib", "gzip", "zstd"
 };
 
-/// Decodes `count` GIDs from CSV text or base64 (+ compression), flags cleared.
+/// Decodes `count` GIDs from CSV text or base64 (+ compression), flip flags kept.
 /// `where` names the layer/chunk in errors.
+Result<std::vector<std::uint32_t>> decodeTiledGids(std::string_view text, const TiledEncoding& encoding,
+                                                   std::int64_t count, const std::string& source,
+                                                   const std::string& where);
+/// decodeTiledGids with the flip flags cleared.
 Result<std::vector<std::uint32_t>> decodeTiledData(std::string_view text, const TiledEncoding& encoding,
                                                    std::int64_t count, const std::string& source,
                                                    const std::string& where);
@@ -87,10 +105,10 @@ Status checkTiledBlockSize(std::int64_t x, std::int64_t y, std::int64_t width, s
 
 /// What a tileset says about collision.
 struct TiledTilesetCollision {
-  std::vector<std::uint32_t> ids;  ///< local tile ids whose bool property is true
-  /// Some tile has shapes drawn in Tiled's collision editor (an objectgroup), which are not
-  /// read yet: named in the error when nothing marks collision.
-  bool hasShapes = false;
+  std::vector<std::uint32_t> ids;            ///< local tile ids whose bool property is true
+  std::vector<TiledTileShapes> shapes;       ///< tiles with shapes drawn in Tiled's collision editor (an objectgroup)
+  double tileWidth = 0.0, tileHeight = 0.0;  ///< the tileset's tile size, pixels (0 when absent: the map's)
+  double offsetX = 0.0, offsetY = 0.0;       ///< <tileoffset>, pixels
 };
 
 /// The collision of an external tileset file (.tsj/.json or .tsx by extension).
@@ -102,10 +120,10 @@ Result<TiledTilesetCollision> parseJsonTilesetText(std::string_view text, const 
 Result<TiledTilesetCollision> parseTsxTilesetText(std::string_view text, const std::string& path,
                                                   const std::string& property);
 
-/// Adds firstgid + id for every local id to map.collisionGids (checking for overflow), and
-/// `name` to map.tilesetsWithShapes when the tileset has collision-editor shapes.
+/// Adds firstgid + id for every local id to map.collisionGids and every tile's shapes to
+/// map.tileShapes (checking for overflow); a tile without its own size takes the tileset's.
 Status addTilesetCollision(TiledMapData& map, std::int64_t firstGid, const TiledTilesetCollision& tileset,
-                           const std::string& name, const std::string& source, const std::string& where);
+                           const std::string& source, const std::string& where);
 
 /// Applies the collision rule and builds the grid (row 0 = bottom tile row).
 Result<Grid> buildTiledGrid(TiledMapData map, const ImportOptions& options, const std::string& source);

@@ -136,7 +136,7 @@ Result<std::vector<std::uint32_t>> decodeCsv(std::string_view text, std::int64_t
       return importError(source, where,
                          "CSV item " + std::to_string(gids.size() + 1) + " " + quoted(field) +
                              " is not a tile GID; expected an unsigned 32-bit integer");
-    gids.push_back(static_cast<std::uint32_t>(*value) & kTiledGidMask);
+    gids.push_back(static_cast<std::uint32_t>(*value));
     if (static_cast<std::int64_t>(gids.size()) > count) break;
     if (last) break;
     pos = comma + 1;
@@ -152,7 +152,7 @@ Result<std::vector<std::uint32_t>> decodeCsv(std::string_view text, std::int64_t
 
 }  // namespace
 
-Result<std::vector<std::uint32_t>> decodeTiledData(std::string_view text, const TiledEncoding& encoding,
+Result<std::vector<std::uint32_t>> decodeTiledGids(std::string_view text, const TiledEncoding& encoding,
                                                    std::int64_t count, const std::string& source,
                                                    const std::string& where) {
   if (encoding.encoding == "csv") {
@@ -193,8 +193,17 @@ Result<std::vector<std::uint32_t>> decodeTiledData(std::string_view text, const 
     const auto* p = reinterpret_cast<const unsigned char*>(raw.data() + 4 * i);
     const std::uint32_t gid = static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
                               (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
-    gids[i] = gid & kTiledGidMask;
+    gids[i] = gid;
   }
+  return gids;
+}
+
+Result<std::vector<std::uint32_t>> decodeTiledData(std::string_view text, const TiledEncoding& encoding,
+                                                   std::int64_t count, const std::string& source,
+                                                   const std::string& where) {
+  auto gids = decodeTiledGids(text, encoding, count, source, where);
+  if (!gids) return gids;
+  for (std::uint32_t& gid : *gids) gid &= kTiledGidMask;
   return gids;
 }
 

@@ -71,10 +71,50 @@ bool hasTrueProperty(const json& owner, const std::string& property) {
   return false;
 }
 
+Result<detail::TiledObject> readObject(const json& entry, const std::string& source, const std::string& where);
+
+// The shapes Tiled's collision editor drew on one tile (its "objectgroup"), with the tile's
+// own image size (image collection tilesets).
+Status readTileShapes(const json& tile, std::uint32_t id, detail::TiledTilesetCollision& collision,
+                      const std::string& source, const std::string& where) {
+  const auto group = tile.find("objectgroup");
+  if (group == tile.end() || group->is_null()) return Status::success();
+  if (!group->is_object()) return importError(source, where + ", field 'objectgroup'", "expected an object layer");
+  const auto objects = group->find("objects");
+  if (objects == group->end() || objects->is_null()) return Status::success();
+  if (!objects->is_array()) return importError(source, where + ", field 'objectgroup'.objects", "expected an array");
+  if (objects->empty()) return Status::success();
+  detail::TiledTileShapes shapes;
+  shapes.id = id;
+  for (auto [key, target] : {std::pair{"imagewidth", &shapes.width}, {"imageheight", &shapes.height}}) {
+    auto value = optionalReal(tile, key, source, where);
+    if (!value) return value.error();
+    *target = *value;
+  }
+  for (std::size_t i = 0; i < objects->size(); ++i) {
+    auto object = readObject((*objects)[i], source, where + ", objectgroup.objects[" + std::to_string(i) + "]");
+    if (!object) return object.error();
+    shapes.objects.push_back(std::move(*object));
+  }
+  collision.shapes.push_back(std::move(shapes));
+  return Status::success();
+}
+
 Result<detail::TiledTilesetCollision> collisionTileIds(const json& tileset, const std::string& property,
                                                        const std::string& source, const std::string& where) {
   if (!tileset.is_object()) return importError(source, where, "expected a tileset object");
   detail::TiledTilesetCollision collision;
+  for (auto [key, target] : {std::pair{"tilewidth", &collision.tileWidth}, {"tileheight", &collision.tileHeight}}) {
+    auto value = optionalReal(tileset, key, source, where);
+    if (!value) return value.error();
+    *target = *value;
+  }
+  if (const auto offset = tileset.find("tileoffset"); offset != tileset.end() && offset->is_object())
+    for (auto [key, target] : {std::pair{"x", &collision.offsetX}, {"y", &collision.offsetY}}) {
+      auto value = optionalReal(*offset, key, source, where + ", field 'tileoffset'");
+      if (!value) return value.error();
+      *target = *value;
+    }
   std::vector<std::uint32_t>& ids = collision.ids;
   if (const auto tiles = tileset.find("tiles"); tiles != tileset.end()) {
     if (!tiles->is_array()) return importError(source, where + ", field 'tiles'", "expected an array");
@@ -87,10 +127,8 @@ Result<detail::TiledTilesetCollision> collisionTileIds(const json& tileset, cons
       if (*id < 0 || *id > detail::kTiledGidMask)
         return importError(source, tileWhere + ", field 'id'", "is out of range");
       if (hasTrueProperty(tile, property)) ids.push_back(static_cast<std::uint32_t>(*id));
-      if (const auto shapes = tile.find("objectgroup"); shapes != tile.end() && shapes->is_object()) {
-        const auto objects = shapes->find("objects");
-        collision.hasShapes |= objects != shapes->end() && objects->is_array() && !objects->empty();
-      }
+      if (Status ok = readTileShapes(tile, static_cast<std::uint32_t>(*id), collision, source, tileWhere); !ok)
+        return ok.error();
     }
   }
   if (const auto old = tileset.find("tileproperties"); old != tileset.end() && old->is_object()) {
@@ -119,7 +157,6 @@ Status readTilesets(const json& root, detail::TiledMapData& map, const std::stri
     auto sourceFile = optionalString(tileset, "source", path, where);
     if (!sourceFile) return sourceFile.error();
     Result<detail::TiledTilesetCollision> collision = detail::TiledTilesetCollision{};
-    std::string name = *sourceFile;
     if (!sourceFile->empty()) {
       collision =
           detail::loadExternalTileset(detail::resolveRelative(detail::parentFolder(path), *sourceFile), property);
@@ -128,10 +165,8 @@ Status readTilesets(const json& root, detail::TiledMapData& map, const std::stri
     } else {
       collision = collisionTileIds(tileset, property, path, where);
       if (!collision) return collision.error();
-      auto ownName = optionalString(tileset, "name", path, where);
-      name = ownName && !ownName->empty() ? *ownName : where;
     }
-    if (Status added = detail::addTilesetCollision(map, *firstGid, *collision, name, path, where); !added) return added;
+    if (Status added = detail::addTilesetCollision(map, *firstGid, *collision, path, where); !added) return added;
   }
   return Status::success();
 }
@@ -153,7 +188,7 @@ Result<std::vector<std::uint32_t>> readData(const json& owner, const detail::Til
       const json& gid = (*data)[i];
       if (!gid.is_number_integer() || gid.get<std::int64_t>() < 0 || gid.get<std::uint64_t>() > 0xFFFFFFFFull)
         return importError(source, dataWhere + "[" + std::to_string(i) + "]", "expected an unsigned 32-bit tile GID");
-      gids.push_back(static_cast<std::uint32_t>(gid.get<std::uint64_t>()) & detail::kTiledGidMask);
+      gids.push_back(static_cast<std::uint32_t>(gid.get<std::uint64_t>()));  // flip flags kept
     }
     return gids;
   }
@@ -161,7 +196,7 @@ Result<std::vector<std::uint32_t>> readData(const json& owner, const detail::Til
     if (encoding.encoding != "base64")
       return importError(source, where + ", field 'encoding'",
                          "is " + detail::quoted(encoding.encoding) + " but data is a string; expected base64");
-    return detail::decodeTiledData(data->get<std::string>(), encoding, count, source, dataWhere);
+    return detail::decodeTiledGids(data->get<std::string>(), encoding, count, source, dataWhere);
   }
   return importError(source, dataWhere,
                      "is " + std::string(data->type_name()) + "; expected an array or a base64 string");

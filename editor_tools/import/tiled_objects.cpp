@@ -11,16 +11,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool allFinite(const TiledObject& object) {
-  if (!std::isfinite(object.x) || !std::isfinite(object.y) || !std::isfinite(object.width) ||
-      !std::isfinite(object.height) || !std::isfinite(object.rotation))
-    return false;
-  return std::all_of(object.points.begin(), object.points.end(),
-                     [](const auto& p) { return std::isfinite(p.first) && std::isfinite(p.second); });
-}
-
 // Local vertices (pixels, relative to the object's x, y, before rotation).
-std::vector<std::pair<double, double>> localVertices(const TiledObject& object, double tileWidth, double tileHeight) {
+std::vector<std::pair<double, double>> localVertices(const TiledObject& object, double pixelsPerTile) {
   const double w = object.width, h = object.height;
   switch (object.shape) {
     case TiledShape::Rectangle:
@@ -29,7 +21,7 @@ std::vector<std::pair<double, double>> localVertices(const TiledObject& object, 
     case TiledShape::Ellipse: {
       if (!(w > 0.0 && h > 0.0)) return {};
       // Circumscribed: edge k touches the ellipse at angle 2 pi k / n, vertices sit between.
-      const int n = ellipseVertexCount(std::max(w, h) / 2.0 / std::min(tileWidth, tileHeight));
+      const int n = ellipseVertexCount(std::max(w, h) / 2.0 / pixelsPerTile);
       const double grow = 1.0 / std::cos(kPi / n);
       std::vector<std::pair<double, double>> out;
       out.reserve(static_cast<std::size_t>(n));
@@ -51,6 +43,18 @@ std::vector<std::pair<double, double>> localVertices(const TiledObject& object, 
 
 }  // namespace
 
+bool objectIsFinite(const TiledObject& object) {
+  if (!std::isfinite(object.x) || !std::isfinite(object.y) || !std::isfinite(object.width) ||
+      !std::isfinite(object.height) || !std::isfinite(object.rotation))
+    return false;
+  return std::all_of(object.points.begin(), object.points.end(),
+                     [](const auto& p) { return std::isfinite(p.first) && std::isfinite(p.second); });
+}
+
+bool coverageBlocks(TiledCoverage coverage, double area) {
+  return coverage == TiledCoverage::Half ? area >= 0.5 - kCoverageAreaEpsilon : area > kCoverageAreaEpsilon;
+}
+
 int ellipseVertexCount(double semiAxisTiles) {
   // The polygon's vertices are 1 / cos(pi / n) - 1 times the semi-axis outside the ellipse.
   if (!(semiAxisTiles > 0.0)) return kEllipseMinVertices;
@@ -62,18 +66,24 @@ int ellipseVertexCount(double semiAxisTiles) {
   return (count + 3) / 4 * 4;
 }
 
-std::vector<PlanePoint> objectOutline(const TiledObject& object, const TiledObjectLayer& layer, double tileWidth,
-                                      double tileHeight) {
-  const auto local = localVertices(object, tileWidth, tileHeight);
-  if (local.empty()) return {};
+std::vector<PlanePoint> objectOutlinePixels(const TiledObject& object, double offsetX, double offsetY,
+                                            double pixelsPerTile) {
+  const auto local = localVertices(object, pixelsPerTile);
   // Tiled turns clockwise on screen with y down: the usual rotation matrix in that frame.
   const double radians = object.rotation * kPi / 180.0;
   const double c = std::cos(radians), s = std::sin(radians);
-  const double originX = object.x + layer.offsetX, originY = object.y + layer.offsetY;
+  const double originX = object.x + offsetX, originY = object.y + offsetY;
   std::vector<PlanePoint> out;
   out.reserve(local.size());
-  for (const auto& [px, py] : local)
-    out.push_back({(originX + c * px - s * py) / tileWidth, (originY + s * px + c * py) / tileHeight});
+  for (const auto& [px, py] : local) out.push_back({originX + c * px - s * py, originY + s * px + c * py});
+  return out;
+}
+
+std::vector<PlanePoint> objectOutline(const TiledObject& object, const TiledObjectLayer& layer, double tileWidth,
+                                      double tileHeight) {
+  std::vector<PlanePoint> out =
+      objectOutlinePixels(object, layer.offsetX, layer.offsetY, std::min(tileWidth, tileHeight));
+  for (PlanePoint& point : out) point = {point.x / tileWidth, point.y / tileHeight};
   return out;
 }
 
@@ -93,13 +103,12 @@ Status rasteriseObjectLayers(const std::vector<const TiledObjectLayer*>& layers,
     return importError(source, "tilewidth/tileheight",
                        "missing or not positive; object layers are in pixels, so the map needs its tile size");
   const double tileWidth = static_cast<double>(map.tileWidth), tileHeight = static_cast<double>(map.tileHeight);
-  const bool half = options.tiledCoverage == TiledCoverage::Half;
   bool anyPassed = false;
   std::set<std::string> seen;  // names and classes, for the message when a filter matches nothing
   for (const TiledObjectLayer* layer : layers)
     for (const TiledObject& object : layer->objects) {
       const std::string where = "object layer '" + layer->name + "', object " + std::to_string(object.id);
-      if (!allFinite(object) || !std::isfinite(layer->offsetX) || !std::isfinite(layer->offsetY))
+      if (!objectIsFinite(object) || !std::isfinite(layer->offsetX) || !std::isfinite(layer->offsetY))
         return importError(source, where, "has a coordinate that is not a finite number");
       if (!object.name.empty()) seen.insert("'" + object.name + "'");
       if (!object.className.empty()) seen.insert("class '" + object.className + "'");
@@ -112,7 +121,7 @@ Status rasteriseObjectLayers(const std::vector<const TiledObjectLayer*>& layers,
                                "with --collision-objects");
       const std::vector<PlanePoint> outline = objectOutline(object, *layer, tileWidth, tileHeight);
       forEachCoveredCell(outline, window, [&](std::int64_t column, std::int64_t row, double area) {
-        if (half ? area >= 0.5 - kCoverageAreaEpsilon : area > kCoverageAreaEpsilon) block(column, row);
+        if (coverageBlocks(options.tiledCoverage, area)) block(column, row);
       });
     }
   if (!anyPassed && !options.tiledCollisionObjects.empty()) {

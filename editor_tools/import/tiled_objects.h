@@ -27,6 +27,12 @@ constexpr double kCoverageAreaEpsilon = 1e-9;
 /// a multiple of 4, so the polygon's bounding box is the ellipse's.
 int ellipseVertexCount(double semiAxisTiles);
 
+/// The object's outline in pixels (x right, y down), rotation applied, moved by (offsetX,
+/// offsetY) pixels; empty for shapes that enclose no area. `pixelsPerTile` sets the
+/// ellipse's vertex count (kEllipseToleranceTiles is in tiles of that many pixels).
+std::vector<PlanePoint> objectOutlinePixels(const TiledObject& object, double offsetX, double offsetY,
+                                            double pixelsPerTile);
+
 /// The object's outline in tile units (x right, y down; tile (c, r) is [c, c + 1) x [r, r + 1)),
 /// rotation and layer offset applied; empty for shapes that enclose no area (points,
 /// polylines, text, tile objects, zero-size rectangles and ellipses).
@@ -35,6 +41,12 @@ std::vector<PlanePoint> objectOutline(const TiledObject& object, const TiledObje
 
 /// True when the object counts as a wall under options.tiledCollisionObjects.
 bool objectPassesFilter(const TiledObject& object, const std::vector<std::string>& filters);
+
+/// True when a shape of `area` (cell units, in (0, 1]) blocks its cell under `coverage`.
+bool coverageBlocks(TiledCoverage coverage, double area);
+
+/// Finite coordinates, sizes and rotation (points included).
+bool objectIsFinite(const TiledObject& object);
 
 /// Calls block(column, row) (Tiled tile coordinates) for every cell of `window` that a
 /// counted object of `layers` covers under options.tiledCoverage. Errors: the map has no

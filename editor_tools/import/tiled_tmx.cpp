@@ -63,17 +63,53 @@ bool hasTrueProperty(const XMLElement& owner, const std::string& property) {
   return false;
 }
 
+Result<detail::TiledObject> readObject(const XMLElement& element, const std::string& source);
+
+// The shapes Tiled's collision editor drew on one tile (its <objectgroup>), with the tile's
+// own image size (image collection tilesets).
+Status readTileShapes(const XMLElement& tile, std::uint32_t id, detail::TiledTilesetCollision& collision,
+                      const std::string& source) {
+  const XMLElement* group = tile.FirstChildElement("objectgroup");
+  if (group == nullptr || group->FirstChildElement("object") == nullptr) return Status::success();
+  detail::TiledTileShapes shapes;
+  shapes.id = id;
+  if (const XMLElement* image = tile.FirstChildElement("image"); image != nullptr)
+    for (auto [key, target] : {std::pair{"width", &shapes.width}, {"height", &shapes.height}}) {
+      auto value = realAttribute(*image, key, source);
+      if (!value) return value.error();
+      *target = *value;
+    }
+  for (const XMLElement* element = group->FirstChildElement("object"); element;
+       element = element->NextSiblingElement("object")) {
+    auto object = readObject(*element, source);
+    if (!object) return object.error();
+    shapes.objects.push_back(std::move(*object));
+  }
+  collision.shapes.push_back(std::move(shapes));
+  return Status::success();
+}
+
 Result<detail::TiledTilesetCollision> collisionTileIds(const XMLElement& tileset, const std::string& property,
                                                        const std::string& source) {
   detail::TiledTilesetCollision collision;
+  for (auto [key, target] : {std::pair{"tilewidth", &collision.tileWidth}, {"tileheight", &collision.tileHeight}}) {
+    auto value = realAttribute(tileset, key, source);
+    if (!value) return value.error();
+    *target = *value;
+  }
+  if (const XMLElement* offset = tileset.FirstChildElement("tileoffset"); offset != nullptr)
+    for (auto [key, target] : {std::pair{"x", &collision.offsetX}, {"y", &collision.offsetY}}) {
+      auto value = realAttribute(*offset, key, source);
+      if (!value) return value.error();
+      *target = *value;
+    }
   for (const XMLElement* tile = tileset.FirstChildElement("tile"); tile; tile = tile->NextSiblingElement("tile")) {
     auto id = intAttribute(*tile, "id", source);
     if (!id) return id.error();
     if (*id < 0 || *id > detail::kTiledGidMask)
       return importError(source, at(*tile) + ", attribute 'id'", "is out of range; expected 0 or more");
     if (hasTrueProperty(*tile, property)) collision.ids.push_back(static_cast<std::uint32_t>(*id));
-    const XMLElement* shapes = tile->FirstChildElement("objectgroup");
-    collision.hasShapes |= shapes != nullptr && shapes->FirstChildElement("object") != nullptr;
+    if (Status ok = readTileShapes(*tile, static_cast<std::uint32_t>(*id), collision, source); !ok) return ok.error();
   }
   return collision;
 }
@@ -84,7 +120,6 @@ Status readTileset(const XMLElement& tileset, detail::TiledMapData& map, const s
   if (!firstGid) return firstGid.error();
   const std::string sourceFile = stringAttribute(tileset, "source");
   Result<detail::TiledTilesetCollision> collision = detail::TiledTilesetCollision{};
-  std::string name = sourceFile;
   if (!sourceFile.empty()) {
     collision = detail::loadExternalTileset(detail::resolveRelative(detail::parentFolder(path), sourceFile), property);
     if (!collision)
@@ -92,10 +127,8 @@ Status readTileset(const XMLElement& tileset, detail::TiledMapData& map, const s
   } else {
     collision = collisionTileIds(tileset, property, path);
     if (!collision) return collision.error();
-    name = stringAttribute(tileset, "name");
-    if (name.empty()) name = at(tileset);
   }
-  return detail::addTilesetCollision(map, *firstGid, *collision, name, path, at(tileset));
+  return detail::addTilesetCollision(map, *firstGid, *collision, path, at(tileset));
 }
 
 // Tiles of one finite <data> or one <chunk>: encoded text or <tile gid=".."/> children.
@@ -112,7 +145,7 @@ Result<std::vector<std::uint32_t>> readData(const XMLElement& owner, const detai
       const auto gid = gidText ? detail::parseInteger(gidText) : std::optional<std::int64_t>(0);
       if (!gid || *gid < 0 || *gid > 0xFFFFFFFFll)
         return importError(source, at(*tile) + ", attribute 'gid'", "expected an unsigned 32-bit tile GID");
-      gids.push_back(static_cast<std::uint32_t>(*gid) & detail::kTiledGidMask);
+      gids.push_back(static_cast<std::uint32_t>(*gid));  // flip flags kept
     }
     if (static_cast<std::int64_t>(gids.size()) != count)
       return importError(
@@ -121,7 +154,7 @@ Result<std::vector<std::uint32_t>> readData(const XMLElement& owner, const detai
     return gids;
   }
   const char* text = owner.GetText();
-  return detail::decodeTiledData(text ? text : "", encoding, count, source, at(owner));
+  return detail::decodeTiledGids(text ? text : "", encoding, count, source, at(owner));
 }
 
 Status readTileLayer(const XMLElement& layer, bool inheritedProperty, detail::TiledMapData& map,

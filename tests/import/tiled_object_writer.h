@@ -73,6 +73,40 @@ inline const char* kindName(Shape shape) {
                                     : "rectangle";
 }
 
+/// One object as a JSON object-layer entry.
+inline nlohmann::json objectJson(const Object& o, int id) {
+  nlohmann::json entry = {{"id", id},       {"name", o.name},   {"type", o.type},     {"x", o.x},
+                          {"y", o.y},       {"width", o.width}, {"height", o.height}, {"rotation", o.rotation},
+                          {"visible", true}};
+  if (o.shape == Shape::Ellipse) entry["ellipse"] = true;
+  if (o.shape == Shape::Point) entry["point"] = true;
+  if (o.shape == Shape::Polygon || o.shape == Shape::Polyline) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const auto& [px, py] : o.points) points.push_back({{"x", px}, {"y", py}});
+    entry[o.shape == Shape::Polygon ? "polygon" : "polyline"] = points;
+  }
+  return entry;
+}
+
+/// One object as a TMX <object> element.
+inline std::string objectTmx(const Object& o, int id) {
+  std::string out = "<object id=\"" + std::to_string(id) + "\" name=\"" + o.name + "\" type=\"" + o.type + "\" x=\"" +
+                    number(o.x) + "\" y=\"" + number(o.y) + "\"";
+  if (o.shape == Shape::Rectangle || o.shape == Shape::Ellipse)
+    out += " width=\"" + number(o.width) + "\" height=\"" + number(o.height) + "\"";
+  if (o.rotation != 0) out += " rotation=\"" + number(o.rotation) + "\"";
+  out += ">";
+  if (o.shape == Shape::Ellipse) out += "<ellipse/>";
+  if (o.shape == Shape::Point) out += "<point/>";
+  if (o.shape == Shape::Polygon || o.shape == Shape::Polyline) {
+    out += std::string("<") + kindName(o.shape) + " points=\"";
+    for (std::size_t i = 0; i < o.points.size(); ++i)
+      out += (i ? " " : "") + number(o.points[i].first) + "," + number(o.points[i].second);
+    out += "\"/>";
+  }
+  return out + "</object>";
+}
+
 inline std::string toJson(const Map& map) {
   using nlohmann::json;
   json root = {{"type", "map"},
@@ -94,18 +128,7 @@ inline std::string toJson(const Map& map) {
   int id = 1;
   for (const ObjectLayer& layer : map.objectLayers) {
     json objects = json::array();
-    for (const Object& o : layer.objects) {
-      json entry = {{"id", id++},       {"name", o.name},     {"type", o.type},         {"x", o.x},       {"y", o.y},
-                    {"width", o.width}, {"height", o.height}, {"rotation", o.rotation}, {"visible", true}};
-      if (o.shape == Shape::Ellipse) entry["ellipse"] = true;
-      if (o.shape == Shape::Point) entry["point"] = true;
-      if (o.shape == Shape::Polygon || o.shape == Shape::Polyline) {
-        json points = json::array();
-        for (const auto& [px, py] : o.points) points.push_back({{"x", px}, {"y", py}});
-        entry[o.shape == Shape::Polygon ? "polygon" : "polyline"] = points;
-      }
-      objects.push_back(entry);
-    }
+    for (const Object& o : layer.objects) objects.push_back(objectJson(o, id++));
     json l = {{"type", "objectgroup"}, {"name", layer.name}, {"objects", objects}, {"draworder", "topdown"}};
     if (layer.offsetX != 0) l["offsetx"] = layer.offsetX;
     if (layer.offsetY != 0) l["offsety"] = layer.offsetY;
@@ -150,23 +173,7 @@ inline std::string toTmx(const Map& map) {
            number(layer.offsetY) + "\">\n";
     if (layer.collisionProperty)
       out += "  <properties><property name=\"collision\" type=\"bool\" value=\"true\"/></properties>\n";
-    for (const Object& o : layer.objects) {
-      out += "  <object id=\"" + std::to_string(id++) + "\" name=\"" + o.name + "\" type=\"" + o.type + "\" x=\"" +
-             number(o.x) + "\" y=\"" + number(o.y) + "\"";
-      if (o.shape == Shape::Rectangle || o.shape == Shape::Ellipse)
-        out += " width=\"" + number(o.width) + "\" height=\"" + number(o.height) + "\"";
-      if (o.rotation != 0) out += " rotation=\"" + number(o.rotation) + "\"";
-      out += ">";
-      if (o.shape == Shape::Ellipse) out += "<ellipse/>";
-      if (o.shape == Shape::Point) out += "<point/>";
-      if (o.shape == Shape::Polygon || o.shape == Shape::Polyline) {
-        out += std::string("<") + kindName(o.shape) + " points=\"";
-        for (std::size_t i = 0; i < o.points.size(); ++i)
-          out += (i ? " " : "") + number(o.points[i].first) + "," + number(o.points[i].second);
-        out += "\"/>";
-      }
-      out += "</object>\n";
-    }
+    for (const Object& o : layer.objects) out += "  " + objectTmx(o, id++) + "\n";
     out += " </objectgroup>\n";
   }
   if (group) out += " </group>\n";

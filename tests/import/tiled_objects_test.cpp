@@ -285,9 +285,11 @@ TEST(TiledObjects, FilterErrorsNameWhatIsThere) {
 
 namespace {
 
-TEST(TiledObjects, CollisionEditorShapesAreNamedAsNotReadYet) {
-  // The usual way Tiled users mark solid tiles: shapes on the tileset's tiles. Not read yet,
-  // so nothing marks collision; the error says the shapes were seen and what to do instead.
+TEST(TiledObjects, CollisionEditorShapesMarkCollisionWithoutANamedLayer) {
+  // The usual way Tiled users mark solid tiles: shapes on the tileset's tiles (embedded in
+  // the JSON map, in an external .tsx for the TMX map). No layer is named or marked, so the
+  // tiles with shapes block the cells their shapes cover: the shape on a 16 x 8 half of
+  // tile 1 blocks cell 0 (any), the full-tile shape of tile 2 of the .tsx blocks cell 1.
   const std::string dir = sgrl::test::scratchDir("tiled_objects_collision_editor");
   const std::string json = R"({"type":"map","orientation":"orthogonal","width":2,"height":1,"tilewidth":16,
     "tileheight":16,"tilesets":[{"firstgid":1,"name":"forest","tiles":[{"id":0,"objectgroup":{"type":"objectgroup",
@@ -301,13 +303,11 @@ TEST(TiledObjects, CollisionEditorShapesAreNamedAsNotReadYet) {
   to::writeFile(dir + "/forest.tmj", json);
   to::writeFile(dir + "/dungeon.tsx", tsx);
   to::writeFile(dir + "/dungeon.tmx", tmx);
-  for (const auto& [file, tileset] : {std::pair{"forest.tmj", "'forest'"}, {"dungeon.tmx", "'dungeon.tsx'"}}) {
+  for (const auto& [file, blockedColumn] : {std::pair{"forest.tmj", 0}, {"dungeon.tmx", 1}}) {
     auto imported = importMap(dir + "/" + file);
-    ASSERT_FALSE(imported.ok()) << file;
-    const std::string expected =
-        std::string("tileset(s) ") + tileset + " have shapes drawn in Tiled's collision editor";
-    EXPECT_NE(imported.message().find(expected), std::string::npos) << imported.message();
-    EXPECT_NE(imported.message().find("nothing marks which cells are blocked"), std::string::npos);
+    ASSERT_TRUE(imported.ok()) << imported.message();
+    EXPECT_TRUE(imported->grid.blocked(blockedColumn, 0)) << file;
+    EXPECT_FALSE(imported->grid.blocked(1 - blockedColumn, 0)) << file;
   }
 }
 
