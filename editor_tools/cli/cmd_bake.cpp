@@ -154,7 +154,7 @@ const CommandRegistration registration{
       auto options = std::make_shared<BakeCommandOptions>();
       tools::BakeOptions& bake = options->bake;
       sub.add_option("map", bake.mapPath,
-                     "Map file: MovingAI .map, image .png/.pgm/.bmp, ROS .yaml/.yml, Tiled .tmj/.json/.tmx")
+                     "Map file: MovingAI .map, image .png/.pgm/.bmp, ROS .yaml/.yml, Tiled .tmj/.json/.tmx, LDtk .ldtk")
           ->required();
       sub.add_option("-o,--output", options->output, "The .nav file to write (replaced atomically)")->required();
       sub.add_option("--cell-size", bake.cellSize,

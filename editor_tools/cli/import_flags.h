@@ -1,7 +1,8 @@
 #pragma once
-// The Tiled collision flags every subcommand that reads a map shares:
-// --collision-layer NAME, --collision-objects FILTER (repeatable) and --coverage any|half,
-// turned into the Tiled fields of tools::ImportOptions (docs/importing-maps.md).
+// The map-reading flags every subcommand that reads a map shares: --collision-layer NAME
+// (Tiled and LDtk), --collision-objects FILTER (repeatable) and --coverage any|half (Tiled),
+// --intgrid-value V (repeatable) and --ldtk-level ID (LDtk), turned into the fields of
+// tools::ImportOptions (docs/importing-maps.md).
 
 #include <CLI/CLI.hpp>
 
@@ -18,16 +19,27 @@ struct ImportFlags {
   std::string collisionLayer;
   std::vector<std::string> collisionObjects;
   std::string coverage = "any";
-  /// The three options (set by addImportFlags), so a caller can tell which were given.
-  std::vector<CLI::Option*> options;
+  std::vector<std::string> intGridValues;
+  std::string ldtkLevel;
+  /// The options (set by addImportFlags), so a caller can tell which were given.
+  CLI::Option* collisionLayerOption = nullptr;
+  std::vector<CLI::Option*> tiledOptions;  ///< --collision-objects, --coverage
+  std::vector<CLI::Option*> ldtkOptions;   ///< --intgrid-value, --ldtk-level
+  /// Every map-reading option (nullptrs before addImportFlags).
+  std::vector<const CLI::Option*> all() const {
+    std::vector<const CLI::Option*> out = {collisionLayerOption};
+    out.insert(out.end(), tiledOptions.begin(), tiledOptions.end());
+    out.insert(out.end(), ldtkOptions.begin(), ldtkOptions.end());
+    return out;
+  }
 };
 
-/// Adds --collision-layer, --collision-objects and --coverage to `sub`.
+/// Adds --collision-layer, --collision-objects, --coverage, --intgrid-value and --ldtk-level to `sub`.
 void addImportFlags(CLI::App& sub, ImportFlags& flags);
 
-/// Checks the values and fills options.tiledCollisionLayer, tiledCollisionObjects and
-/// tiledCoverage. Errors (one line naming the flag and the fix): an empty name, an unknown
-/// coverage, or any of the flags given for a map that is not a Tiled map.
+/// Checks the values and fills the Tiled and LDtk fields of `options`. Errors (one line naming
+/// the flag and the fix): an empty name or value, an unknown coverage, or a flag given for a
+/// map of another format.
 Status applyImportFlags(const ImportFlags& flags, const std::string& mapPath, tools::ImportOptions& options);
 
 }  // namespace sgrl::cli

@@ -31,7 +31,7 @@ bool isNavAssetPath(const std::string& path) {
 
 void addMapSourceOptions(CLI::App& sub, MapSourceOptions& options) {
   sub.add_option("map", options.path,
-                 "Map file: MovingAI .map, image .png/.pgm/.bmp, ROS .yaml/.yml, Tiled .tmj/.json/.tmx, "
+                 "Map file: MovingAI .map, image .png/.pgm/.bmp, ROS .yaml/.yml, Tiled .tmj/.json/.tmx, LDtk .ldtk, "
                  "or a baked level .nav (sgrl bake)")
       ->required();
   options.downsampleOption = sub.add_option("--downsample", options.downsample,
@@ -57,7 +57,8 @@ Result<MapSource> loadNavSource(const MapSourceOptions& options) {
   std::vector<const CLI::Option*> fixedAtBake = {options.downsampleOption, options.downsamplePolicyOption,
                                                  options.robotRadiusOption, options.safetyOption,
                                                  options.clearanceOption};
-  fixedAtBake.insert(fixedAtBake.end(), options.import.options.begin(), options.import.options.end());
+  const std::vector<const CLI::Option*> importOptions = options.import.all();
+  fixedAtBake.insert(fixedAtBake.end(), importOptions.begin(), importOptions.end());
   for (const CLI::Option* fixed : fixedAtBake)
     if (fixed != nullptr && fixed->count() > 0)
       return Error{fixed->get_name() + " does not apply to the baked level '" + options.path +

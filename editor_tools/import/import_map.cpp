@@ -2,6 +2,7 @@
 
 #include "import/image_import.h"
 #include "import/import_text.h"
+#include "import/ldtk_import.h"
 #include "import/movingai_import.h"
 #include "import/ros_import.h"
 #include "import/tiled_import.h"
@@ -18,9 +19,10 @@ Result<ImportedMap> importByExtension(const std::string& path, const ImportOptio
   if (extension == ".yaml" || extension == ".yml") return importRosMap(path);
   if (extension == ".tmj" || extension == ".json") return importTiledJson(path, options);
   if (extension == ".tmx") return importTiledTmx(path, options);
+  if (extension == ".ldtk") return importLdtk(path, options);
   return detail::importError(path, "extension",
                              "unknown map format " + detail::quoted(extension) +
-                                 "; expected .map, .png, .pgm, .bmp, .yaml, .yml, .tmj, .json or .tmx");
+                                 "; expected .map, .png, .pgm, .bmp, .yaml, .yml, .tmj, .json, .tmx or .ldtk");
 }
 
 }  // namespace

@@ -24,26 +24,33 @@ enum class TiledCoverage {
 
 struct ImportOptions {
   double imageThreshold = 0.5;  ///< plain images: occupancy (1 - brightness) above this is blocked; in [0, 1]
-  /// Tiled: the tile or object layer(s) with exactly this name hold the walls; empty = the automatic rule
-  /// (docs/importing-maps.md, "The collision rule"). CLI: --collision-layer.
+  /// Tiled: the tile or object layer(s) with exactly this name hold the walls; LDtk: the IntGrid layer with
+  /// this identifier; empty = the automatic rule (docs/importing-maps.md, "The collision rule", "LDtk").
+  /// CLI: --collision-layer.
   std::string tiledCollisionLayer;
   std::string tiledCollisionProperty = "collision";  ///< Tiled: bool tile/layer property marking blocked tiles
   /// Tiled object layers: only objects whose name or class (type) equals one of these are walls; empty = every
   /// rectangle, polygon and ellipse of the collision object layers. CLI: --collision-objects (repeatable).
   std::vector<std::string> tiledCollisionObjects;
   TiledCoverage tiledCoverage = TiledCoverage::Any;  ///< Tiled objects: coverage rule. CLI: --coverage any|half
-  int downsampleFactor = 1;                          ///< >= 1; coarse cell = factor x factor fine cells
+  /// LDtk: the IntGrid values that are walls, each a number ("1") or a value's identifier ("walls"); empty =
+  /// the values named collision, wall, walls or solid (any case), or else every value > 0. CLI: --intgrid-value.
+  std::vector<std::string> ldtkIntGridValues;
+  /// LDtk: the level to import, by identifier or iid; empty = the project's only level (several: an error
+  /// listing them). CLI: --ldtk-level.
+  std::string ldtkLevel;
+  int downsampleFactor = 1;  ///< >= 1; coarse cell = factor x factor fine cells
   DownsamplePolicy downsamplePolicy = DownsamplePolicy::AnyBlocked;
 };
 
 struct ImportedMap {
   Grid grid;  ///< row 0 at the bottom (rows flipped from top-down formats)
   std::string sourcePath;
-  std::string format;  ///< "movingai", "image", "ros", "tiled-json", "tiled-tmx"
+  std::string format;  ///< "movingai", "image", "ros", "tiled-json", "tiled-tmx", "ldtk"
 };
 
 /// Picks the importer from the extension (case-insensitive): .map, .png/.pgm/.bmp,
-/// .yaml/.yml, .tmj/.json, .tmx. Then down-samples if options.downsampleFactor > 1.
+/// .yaml/.yml, .tmj/.json, .tmx, .ldtk. Then down-samples if options.downsampleFactor > 1.
 Result<ImportedMap> importMap(const std::string& path, const ImportOptions& options = {});
 
 }  // namespace sgrl::tools

@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include "import/import_text.h"
+#include "import/json_fields.h"
 #include "import/tiled_common.h"
 #include "import/tiled_import.h"
 
@@ -10,44 +11,10 @@ namespace sgrl::tools {
 namespace {
 
 using detail::importError;
+using detail::intField;
+using detail::optionalReal;
+using detail::optionalString;
 using nlohmann::json;
-
-Result<std::int64_t> intField(const json& object, const char* key, const std::string& source,
-                              const std::string& where) {
-  const auto it = object.find(key);
-  if (it == object.end()) return importError(source, where + ", field '" + key + "'", "missing; expected an integer");
-  if (!it->is_number_integer())
-    return importError(source, where + ", field '" + key + "'",
-                       "is " + std::string(it->type_name()) + "; expected an integer");
-  if (it->is_number_unsigned()) {
-    const auto value = it->get<std::uint64_t>();
-    if (value > static_cast<std::uint64_t>(detail::kMaxImportCells))
-      return importError(source, where + ", field '" + key + "'", std::to_string(value) + " is too large");
-    return static_cast<std::int64_t>(value);
-  }
-  return it->get<std::int64_t>();
-}
-
-Result<std::string> optionalString(const json& object, const char* key, const std::string& source,
-                                   const std::string& where) {
-  const auto it = object.find(key);
-  if (it == object.end() || it->is_null()) return std::string();
-  if (!it->is_string())
-    return importError(source, where + ", field '" + key + "'",
-                       "is " + std::string(it->type_name()) + "; expected a string");
-  return it->get<std::string>();
-}
-
-// A number that may be absent (then `fallback`), integer or real.
-Result<double> optionalReal(const json& object, const char* key, const std::string& source, const std::string& where,
-                            double fallback = 0.0) {
-  const auto it = object.find(key);
-  if (it == object.end() || it->is_null()) return fallback;
-  if (!it->is_number())
-    return importError(source, where + ", field '" + key + "'",
-                       "is " + std::string(it->type_name()) + "; expected a number");
-  return it->get<double>();
-}
 
 bool truthyJson(const json& value) {
   if (value.is_boolean()) return value.get<bool>();
@@ -395,16 +362,8 @@ Status readLayers(const json& owner, bool inheritedProperty, double offsetX, dou
   return Status::success();
 }
 
-Result<json> parseJson(std::string_view text, const std::string& path) {
-  try {
-    return json::parse(text.begin(), text.end());
-  } catch (const json::exception& error) {
-    return importError(path, "JSON", std::string("not valid JSON (") + error.what() + ")");
-  }
-}
-
 Result<Grid> parseJsonMap(std::string_view text, const std::string& path, const ImportOptions& options) {
-  auto parsed = parseJson(text, path);
+  auto parsed = detail::parseJson(text, path);
   if (!parsed) return parsed.error();
   const json& root = *parsed;
   if (!root.is_object()) return importError(path, "JSON", "expected a Tiled map object at the top level");
@@ -458,7 +417,7 @@ namespace detail {
 Result<TiledTilesetCollision> parseJsonTilesetText(std::string_view text, const std::string& path,
                                                    const std::string& property) {
   try {
-    auto parsed = parseJson(text, path);
+    auto parsed = detail::parseJson(text, path);
     if (!parsed) return parsed.error();
     return collisionTileIds(*parsed, property, path, "tileset");
   } catch (const std::exception& error) {

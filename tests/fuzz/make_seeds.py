@@ -207,6 +207,18 @@ def tiled_json():
         json_layer("Ground", gids=[1] * 12),
         {"type": "group", "name": "g", "offsetx": 2.5, "offsety": -1,
          "layers": [{"type": "objectgroup", "name": "Collision", "offsetx": 1, "offsety": 0.5, "objects": objects}]}]))
+    shapes = {"firstgid": 1, "name": "props", "tilewidth": 16, "tileheight": 16, "tilecount": 4, "columns": 4,
+              "tileoffset": {"x": 2, "y": -1},
+              "tiles": [{"id": 1, "objectgroup": {"type": "objectgroup", "objects": [
+                            {"id": 1, "x": 0, "y": 0, "width": 16, "height": 8},
+                            {"id": 2, "x": 8, "y": 2, "width": 10, "height": 4, "rotation": 30}]}},
+                        {"id": 2, "imagewidth": 32, "imageheight": 32, "objectgroup": {"objects": [
+                            {"id": 1, "x": 4, "y": 4, "width": 12, "height": 12, "ellipse": True},
+                            {"id": 2, "x": 0, "y": 0, "polygon": [{"x": 0, "y": 0}, {"x": 20, "y": 0},
+                                                                  {"x": 0, "y": 20}]}]}}]}
+    flipped = [2, 0x80000002, 0x40000003, 0x20000002, 0, 0xE0000003, 0, 1, 3, 0, 0, 0xA0000002]
+    write("tiled_json", "tile-shapes.tmj", json_map([json_layer("Ground", gids=[1] * 12),
+                                                     json_layer("Trees", gids=flipped)], tilesets=[shapes]))
 
 
 def tmx_tileset():
@@ -262,6 +274,64 @@ def tiled_tmx():
         '<object id="5" name="player" x="30" y="40"><point/></object>'
         '<object id="6" name="path" x="0" y="0"><polyline points="0,0 60,40"/></object>'
         '</objectgroup></group>'))
+    shapes = ('<tileset firstgid="1" name="props" tilewidth="16" tileheight="16" tilecount="4" columns="4">'
+              '<tileoffset x="2" y="-1"/>'
+              '<tile id="1"><objectgroup draworder="index"><object id="1" x="0" y="0" width="16" height="8"/>'
+              '<object id="2" x="8" y="2" width="10" height="4" rotation="30"/></objectgroup></tile>'
+              '<tile id="2"><image width="32" height="32" source="tree.png"/><objectgroup>'
+              '<object id="1" x="4" y="4" width="12" height="12"><ellipse/></object>'
+              '<object id="2" x="0" y="0"><polygon points="0,0 20,0 0,20"/></object></objectgroup></tile></tileset>')
+    flipped = [2, 0x80000002, 0x40000003, 0x20000002, 0, 0xE0000003, 0, 1, 3, 0, 0, 0xA0000002]
+    write("tiled_tmx", "tile-shapes.tmx", tmx_map(tmx_layer("Ground", gids=[1] * 12) +
+                                                  tmx_layer("Trees", gids=flipped), tileset=shapes))
+
+
+# --- LDtk projects (.ldtk) ---------------------------------------------------------------
+def ldtk_layer(identifier, kind, uid, csv=None, auto_tiles=False):
+    layer = {"__identifier": identifier, "__type": kind, "__cWid": 4, "__cHei": 3, "__gridSize": 16,
+             "layerDefUid": uid, "pxOffsetX": 0, "pxOffsetY": 0, "visible": True,
+             "intGridCsv": csv or [], "autoLayerTiles": [], "gridTiles": [], "entityInstances": []}
+    if auto_tiles:
+        layer["autoLayerTiles"] = [{"px": [0, 0], "src": [16, 0], "f": 0, "t": 1, "d": [0, 0]}]
+    return layer
+
+
+def ldtk_project(levels, external=False, worlds=False):
+    defs = {"layers": [
+        {"identifier": "Collisions", "type": "IntGrid", "uid": 1, "gridSize": 16, "autoSourceLayerDefUid": None,
+         "intGridValues": [{"value": 1, "identifier": "walls"}, {"value": 2, "identifier": "water"}]},
+        {"identifier": "Shading", "type": "AutoLayer", "uid": 2, "gridSize": 16, "autoSourceLayerDefUid": 1,
+         "intGridValues": []}], "entities": [], "tilesets": []}
+    root = {"__header__": {"fileType": "LDtk Project JSON"}, "jsonVersion": "1.5.3", "externalLevels": external,
+            "defs": defs, "levels": [] if worlds else levels, "worlds": []}
+    if worlds:
+        root["worlds"] = [{"identifier": "World", "iid": "w", "levels": levels}]
+    return json.dumps(root, separators=(",", ":"))
+
+
+def ldtk_level(identifier, csv, layers=None):
+    return {"identifier": identifier, "iid": "iid-" + identifier, "uid": 0, "pxWid": 64, "pxHei": 48,
+            "externalRelPath": None,
+            "layerInstances": layers if layers is not None else [
+                ldtk_layer("Entities", "Entities", 4), ldtk_layer("Shading", "AutoLayer", 2),
+                ldtk_layer("Collisions", "IntGrid", 1, csv, auto_tiles=True)]}
+
+
+def ldtk():
+    csv = [1, 1, 1, 1, 1, 0, 2, 1, 1, 0, 0, 1]
+    write("ldtk", "one-level.ldtk", ldtk_project([ldtk_level("Level_0", csv)]))
+    write("ldtk", "three-levels.ldtk", ldtk_project([ldtk_level("A", csv), ldtk_level("B", csv[::-1]),
+                                                     ldtk_level("fuzz-no-such-level", csv)]))
+    write("ldtk", "worlds.ldtk", ldtk_project([ldtk_level("Level_0", csv)], worlds=True))
+    external = ldtk_level("Level_0", csv)
+    external.update(layerInstances=None, externalRelPath="proj/Level_0.ldtkl")
+    write("ldtk", "external-level.ldtk", ldtk_project([external], external=True))
+    escaping = dict(external, externalRelPath="../../etc/Level_0.ldtkl")
+    write("ldtk", "escaping-level.ldtk", ldtk_project([escaping], external=True))
+    two_grids = [ldtk_layer("Hazards", "IntGrid", 5, [0] * 11 + [1]), ldtk_layer("Ground", "IntGrid", 1, csv)]
+    write("ldtk", "two-intgrids.ldtk", ldtk_project([ldtk_level("Level_0", csv, two_grids)]))
+    write("ldtk", "all-walls.ldtk", ldtk_project([ldtk_level("Level_0", [1] * 12)]))
+    write("ldtk", "short-csv.ldtk", ldtk_project([ldtk_level("Level_0", csv[:-1])]))
 
 
 # --- Tiled layer data, raw (fuzz_tiled_data's input layout) ---------------------------
@@ -334,4 +404,5 @@ if __name__ == "__main__":
     tiled_json()
     tiled_tmx()
     tiled_data()
+    ldtk()
     policy_json()
