@@ -27,8 +27,9 @@ void addImportFlags(CLI::App& sub, ImportFlags& flags) {
                      "docs/importing-maps.md)");
   flags.tiledOptions = {
       sub.add_option("--collision-objects", flags.collisionObjects,
-                     "Tiled object layers: only objects with this name or class are walls (repeat the flag for "
-                     "several); default: every rectangle, polygon and ellipse of the layer")
+                     "Tiled object layers: which objects are walls: NAME (name or class), name:NAME, class:CLASS, "
+                     "prop:KEY, prop:KEY=VALUE, or !FILTER to leave objects out; repeat the flag for several "
+                     "(default: every rectangle, polygon and ellipse of the layer)")
           ->allow_extra_args(false),
       sub.add_option("--coverage", flags.coverage,
                      "Tiled object layers and collision-editor shapes: a cell is blocked when a shape overlaps it at "

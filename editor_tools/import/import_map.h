@@ -29,8 +29,9 @@ struct ImportOptions {
   /// CLI: --collision-layer.
   std::string tiledCollisionLayer;
   std::string tiledCollisionProperty = "collision";  ///< Tiled: bool tile/layer property marking blocked tiles
-  /// Tiled object layers: only objects whose name or class (type) equals one of these are walls; empty = every
-  /// rectangle, polygon and ellipse of the collision object layers. CLI: --collision-objects (repeatable).
+  /// Tiled object layers: the filters that choose the walls (NAME, name:NAME, class:CLASS, prop:KEY,
+  /// prop:KEY=VALUE, !FILTER; import/tiled_object_filter.h); empty = every rectangle, polygon and ellipse of the
+  /// collision object layers. CLI: --collision-objects (repeatable).
   std::vector<std::string> tiledCollisionObjects;
   TiledCoverage tiledCoverage = TiledCoverage::Any;  ///< Tiled objects: coverage rule. CLI: --coverage any|half
   /// LDtk: the IntGrid values that are walls, each a number ("1") or a value's identifier ("walls"); empty =

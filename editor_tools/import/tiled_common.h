@@ -55,6 +55,8 @@ struct TiledObject {
   double rotation = 0.0;             ///< degrees, clockwise on screen, about (x, y)
   std::vector<std::pair<double, double>> points;  ///< polygon / polyline, relative to (x, y)
   std::string templateFile;                       ///< an instance of a template (.tx): its shape is not read
+  /// Custom properties (name, value as text: bools "true"/"false", numbers as written), for the filters.
+  std::vector<std::pair<std::string, std::string>> properties;
 };
 
 struct TiledObjectLayer {

@@ -1,6 +1,8 @@
 // Tiled JSON maps (.tmj/.json) and JSON tilesets (.tsj).
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 #include "import/import_text.h"
 #include "import/json_fields.h"
 #include "import/tiled_common.h"
@@ -16,26 +18,28 @@ using detail::optionalReal;
 using detail::optionalString;
 using nlohmann::json;
 
-bool truthyJson(const json& value) {
-  if (value.is_boolean()) return value.get<bool>();
-  if (value.is_string()) return detail::tiledTruthy(value.get<std::string>());
-  if (value.is_number_integer()) return value.get<std::int64_t>() == 1;
-  return false;
-}
+// A property's value as text: strings as they are, bools "true"/"false", numbers as written.
+std::string propertyText(const json& value) { return value.is_string() ? value.get<std::string>() : value.dump(); }
 
-// Tiled >= 1.2 writes [{name, type, value}]; older files {name: value}.
-bool hasTrueProperty(const json& owner, const std::string& property) {
+// A layer's, tile's or object's custom properties as (name, text): Tiled >= 1.2 writes [{name, type, value}].
+std::vector<std::pair<std::string, std::string>> readProperties(const json& owner) {
+  std::vector<std::pair<std::string, std::string>> out;
   const auto it = owner.find("properties");
-  if (it == owner.end()) return false;
+  if (it == owner.end()) return out;
   if (it->is_array()) {
     for (const json& entry : *it)
-      if (entry.is_object() && entry.value("name", json()).is_string() &&
-          entry["name"].get<std::string>() == property && entry.contains("value") && truthyJson(entry["value"]))
-        return true;
-    return false;
+      if (entry.is_object() && entry.value("name", json()).is_string() && entry.contains("value"))
+        out.push_back({entry["name"].get<std::string>(), propertyText(entry["value"])});
+  } else if (it->is_object()) {
+    for (const auto& [name, value] : it->items()) out.push_back({name, propertyText(value)});
   }
-  if (it->is_object()) return it->contains(property) && truthyJson((*it)[property]);
-  return false;
+  return out;
+}
+
+bool hasTrueProperty(const json& owner, const std::string& property) {
+  const auto properties = readProperties(owner);
+  return std::any_of(properties.begin(), properties.end(),
+                     [&](const auto& entry) { return entry.first == property && detail::tiledTruthy(entry.second); });
 }
 
 Result<detail::TiledObject> readObject(const json& entry, const std::string& source, const std::string& where);
@@ -104,7 +108,8 @@ Result<detail::TiledTilesetCollision> collisionTileIds(const json& tileset, cons
       if (!id || *id < 0 || *id > detail::kTiledGidMask)
         return importError(source, where + ", field 'tileproperties'",
                            "key " + detail::quoted(key) + " is not a tile id");
-      if (properties.is_object() && properties.contains(property) && truthyJson(properties[property]))
+      if (properties.is_object() && properties.contains(property) &&
+          detail::tiledTruthy(propertyText(properties[property])))
         ids.push_back(static_cast<std::uint32_t>(*id));
     }
   }
@@ -255,6 +260,7 @@ Result<std::vector<std::pair<double, double>>> readPoints(const json& list, cons
 Result<detail::TiledObject> readObject(const json& entry, const std::string& source, const std::string& where) {
   if (!entry.is_object()) return importError(source, where, "expected an object");
   detail::TiledObject object;
+  object.properties = readProperties(entry);
   if (entry.contains("id")) {
     auto id = intField(entry, "id", source, where);
     if (!id) return id.error();

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "import/import_text.h"
+#include "import/tiled_object_filter.h"
 
 namespace sgrl::tools::detail {
 namespace {
@@ -87,13 +88,6 @@ std::vector<PlanePoint> objectOutline(const TiledObject& object, const TiledObje
   return out;
 }
 
-bool objectPassesFilter(const TiledObject& object, const std::vector<std::string>& filters) {
-  if (filters.empty()) return true;
-  return std::any_of(filters.begin(), filters.end(), [&](const std::string& filter) {
-    return filter == object.name || (!object.className.empty() && filter == object.className);
-  });
-}
-
 Status rasteriseObjectLayers(const std::vector<const TiledObjectLayer*>& layers, const TiledMapData& map,
                              const ImportOptions& options, const CellWindow& window,
                              const std::function<void(std::int64_t column, std::int64_t row)>& block,
@@ -103,6 +97,8 @@ Status rasteriseObjectLayers(const std::vector<const TiledObjectLayer*>& layers,
     return importError(source, "tilewidth/tileheight",
                        "missing or not positive; object layers are in pixels, so the map needs its tile size");
   const double tileWidth = static_cast<double>(map.tileWidth), tileHeight = static_cast<double>(map.tileHeight);
+  auto filters = parseTiledObjectFilters(options.tiledCollisionObjects, source);
+  if (!filters) return filters.error();
   bool anyPassed = false;
   std::set<std::string> seen;  // names and classes, for the message when a filter matches nothing
   for (const TiledObjectLayer* layer : layers)
@@ -112,7 +108,8 @@ Status rasteriseObjectLayers(const std::vector<const TiledObjectLayer*>& layers,
         return importError(source, where, "has a coordinate that is not a finite number");
       if (!object.name.empty()) seen.insert("'" + object.name + "'");
       if (!object.className.empty()) seen.insert("class '" + object.className + "'");
-      if (!objectPassesFilter(object, options.tiledCollisionObjects)) continue;
+      for (const auto& property : object.properties) seen.insert("property '" + property.first + "'");
+      if (!objectPassesFilters(object, *filters)) continue;
       anyPassed = true;
       if (!object.templateFile.empty())
         return importError(source, where,
@@ -133,7 +130,7 @@ Status rasteriseObjectLayers(const std::vector<const TiledObjectLayer*>& layers,
     for (const TiledObjectLayer* layer : layers) layerNames += (layerNames.empty() ? "'" : ", '") + layer->name + "'";
     return importError(source, "collision objects",
                        "--collision-objects " + filters + " matches no object of layer(s) " + layerNames +
-                           " (names and classes are matched exactly); objects there: " +
+                           " (names, classes and properties are matched exactly); objects there: " +
                            (found.empty() ? "none with a name or class" : found));
   }
   return Status::success();

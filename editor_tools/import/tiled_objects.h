@@ -39,9 +39,6 @@ std::vector<PlanePoint> objectOutlinePixels(const TiledObject& object, double of
 std::vector<PlanePoint> objectOutline(const TiledObject& object, const TiledObjectLayer& layer, double tileWidth,
                                       double tileHeight);
 
-/// True when the object counts as a wall under options.tiledCollisionObjects.
-bool objectPassesFilter(const TiledObject& object, const std::vector<std::string>& filters);
-
 /// True when a shape of `area` (cell units, in (0, 1]) blocks its cell under `coverage`.
 bool coverageBlocks(TiledCoverage coverage, double area);
 
@@ -49,8 +46,9 @@ bool coverageBlocks(TiledCoverage coverage, double area);
 bool objectIsFinite(const TiledObject& object);
 
 /// Calls block(column, row) (Tiled tile coordinates) for every cell of `window` that a
-/// counted object of `layers` covers under options.tiledCoverage. Errors: the map has no
-/// tile size, an object has a coordinate that is not finite, or a filter matches nothing.
+/// counted object of `layers` (tiled_object_filter.h) covers under options.tiledCoverage.
+/// Errors: the map has no tile size, an object has a coordinate that is not finite, a filter
+/// is malformed or matches nothing.
 Status rasteriseObjectLayers(const std::vector<const TiledObjectLayer*>& layers, const TiledMapData& map,
                              const ImportOptions& options, const CellWindow& window,
                              const std::function<void(std::int64_t column, std::int64_t row)>& block,

@@ -50,17 +50,24 @@ Result<double> realAttribute(const XMLElement& element, const char* name, const 
   return *value;
 }
 
-bool hasTrueProperty(const XMLElement& owner, const std::string& property) {
+// An element's custom properties as (name, text); a multi-line string is the element's text.
+std::vector<std::pair<std::string, std::string>> readProperties(const XMLElement& owner) {
+  std::vector<std::pair<std::string, std::string>> out;
   for (const XMLElement* properties = owner.FirstChildElement("properties"); properties;
        properties = properties->NextSiblingElement("properties"))
     for (const XMLElement* entry = properties->FirstChildElement("property"); entry;
          entry = entry->NextSiblingElement("property")) {
-      if (stringAttribute(*entry, "name") != property) continue;
       const char* value = entry->Attribute("value");
       if (!value) value = entry->GetText();
-      if (value && detail::tiledTruthy(value)) return true;
+      out.push_back({stringAttribute(*entry, "name"), value ? value : ""});
     }
-  return false;
+  return out;
+}
+
+bool hasTrueProperty(const XMLElement& owner, const std::string& property) {
+  const auto properties = readProperties(owner);
+  return std::any_of(properties.begin(), properties.end(),
+                     [&](const auto& entry) { return entry.first == property && detail::tiledTruthy(entry.second); });
 }
 
 Result<detail::TiledObject> readObject(const XMLElement& element, const std::string& source);
@@ -237,6 +244,7 @@ Result<std::vector<std::pair<double, double>>> readPoints(const XMLElement& elem
 
 Result<detail::TiledObject> readObject(const XMLElement& element, const std::string& source) {
   detail::TiledObject object;
+  object.properties = readProperties(element);
   auto id = intAttribute(element, "id", source, 0);
   if (!id) return id.error();
   object.id = *id;

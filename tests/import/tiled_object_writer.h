@@ -18,7 +18,15 @@ struct Object {
   Shape shape = Shape::Rectangle;
   double x = 0, y = 0, width = 0, height = 0, rotation = 0;  ///< pixels, degrees clockwise about (x, y)
   std::vector<std::pair<double, double>> points;             ///< polygon / polyline, relative to (x, y)
+  /// Custom properties (name, value): "true"/"false" are written as bools, integers as ints, the rest as strings.
+  std::vector<std::pair<std::string, std::string>> properties = {};
 };
+
+inline const char* propertyType(const std::string& value) {
+  if (value == "true" || value == "false") return "bool";
+  if (!value.empty() && value.find_first_not_of("-0123456789") == std::string::npos) return "int";
+  return "string";
+}
 
 inline Object rect(std::string name, std::string type, double x, double y, double w, double h, double rotation = 0) {
   return {std::move(name), std::move(type), Shape::Rectangle, x, y, w, h, rotation, {}};
@@ -80,6 +88,18 @@ inline nlohmann::json objectJson(const Object& o, int id) {
                           {"visible", true}};
   if (o.shape == Shape::Ellipse) entry["ellipse"] = true;
   if (o.shape == Shape::Point) entry["point"] = true;
+  if (!o.properties.empty()) {
+    nlohmann::json properties = nlohmann::json::array();
+    for (const auto& [name, value] : o.properties) {
+      const std::string type = propertyType(value);
+      properties.push_back({{"name", name},
+                            {"type", type},
+                            {"value", type == "bool"  ? nlohmann::json(value == "true")
+                                      : type == "int" ? nlohmann::json(std::stoll(value))
+                                                      : nlohmann::json(value)}});
+    }
+    entry["properties"] = properties;
+  }
   if (o.shape == Shape::Polygon || o.shape == Shape::Polyline) {
     nlohmann::json points = nlohmann::json::array();
     for (const auto& [px, py] : o.points) points.push_back({{"x", px}, {"y", py}});
@@ -96,6 +116,12 @@ inline std::string objectTmx(const Object& o, int id) {
     out += " width=\"" + number(o.width) + "\" height=\"" + number(o.height) + "\"";
   if (o.rotation != 0) out += " rotation=\"" + number(o.rotation) + "\"";
   out += ">";
+  if (!o.properties.empty()) {
+    out += "<properties>";
+    for (const auto& [name, value] : o.properties)
+      out += "<property name=\"" + name + "\" type=\"" + propertyType(value) + "\" value=\"" + value + "\"/>";
+    out += "</properties>";
+  }
   if (o.shape == Shape::Ellipse) out += "<ellipse/>";
   if (o.shape == Shape::Point) out += "<point/>";
   if (o.shape == Shape::Polygon || o.shape == Shape::Polyline) {
