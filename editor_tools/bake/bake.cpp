@@ -95,11 +95,11 @@ Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& pro
                  " is not valid; expected a size > 0 in the map's world units"};
   if (options.cellSize > 0.0 && options.downsample != 1)
     return Error{"--cell-size and --downsample both set the cell size; give only one"};
-  if (!std::isfinite(options.robotRadius) || options.robotRadius <= 0.0)
-    return Error{"--robot-radius " + formatNumber(options.robotRadius) +
+  if (options.robotRadius && (!std::isfinite(*options.robotRadius) || *options.robotRadius <= 0.0))
+    return Error{"--robot-radius " + formatNumber(*options.robotRadius) +
                  " is not valid; expected a radius > 0 in world units"};
-  if (!std::isfinite(options.safetyDistance) || options.safetyDistance < 0.0)
-    return Error{"--safety " + formatNumber(options.safetyDistance) +
+  if (options.safetyDistance && (!std::isfinite(*options.safetyDistance) || *options.safetyDistance < 0.0))
+    return Error{"--safety " + formatNumber(*options.safetyDistance) +
                  " is not valid; expected a distance >= 0 in world units"};
   std::error_code ec;
   if (!std::filesystem::exists(options.mapPath, ec))
@@ -139,14 +139,21 @@ Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& pro
     return Error{"every cell of '" + options.mapPath + "' is blocked after import (" + imported->format +
                  "); for a Tiled map name the layer that holds the walls with --collision-layer (the automatic rule "
                  "is in docs/importing-maps.md), for an image check its threshold"};
+  // One tile (a source cell) in world units of the level, for the tile-sized agent.
+  const double tileSize = options.units == BakeUnits::Cells ? 1.0 / *factor : mapCellSize;
   if (options.units == BakeUnits::Cells) {
     grid.setCellSize(1.0);
     grid.setOrigin({0.0, 0.0});
   }
   output.sourceFormat = imported->format;
+  const AgentDefaults agent = agentDefaults(options.agentSizing, imported->format, tileSize);
+  const double robotRadius = options.robotRadius.value_or(agent.robotRadius);
+  const double safetyDistance = options.safetyDistance.value_or(agent.safetyDistance);
+  output.robotRadiusFrom = options.robotRadius ? "given" : agentSizingName(agent.rule);
+  output.safetyDistanceFrom = options.safetyDistance ? "given" : agentSizingName(agent.rule);
 
   input.grid = std::move(grid);
-  input.alert = {options.robotRadius, options.safetyDistance, options.clearance};
+  input.alert = {robotRadius, safetyDistance, options.clearance};
   input.graphKind = options.graph;
   input.hierarchy = options.hierarchy;
   input.sa = std::move(*sa);
@@ -168,8 +175,8 @@ Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& pro
       {"downsample", jsonText(*factor)},
       {"downsample_policy", jsonText(downsamplePolicyName(options.downsamplePolicy))},
       {"units", jsonText(options.units == BakeUnits::Cells ? "cells" : "map")},
-      {"robot_radius", jsonText(options.robotRadius)},
-      {"safety_distance", jsonText(options.safetyDistance)},
+      {"robot_radius", jsonText(robotRadius)},
+      {"safety_distance", jsonText(safetyDistance)},
       {"clearance", jsonText(clearanceRuleName(options.clearance))},
       {"graph", jsonText(navGraphKindName(options.graph))},
       {"distance_table_byte_limit", jsonText(options.hierarchy.distanceTableByteLimit)},
@@ -177,13 +184,23 @@ Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& pro
       {"oa_policy", jsonText(policySource(options.oaPolicyPath, MdpKind::ObstacleAvoiding))},
   };
 
+  // Assets baked with the paper's agent keep the fields they always had (and so their bytes);
+  // the tile-sized default is recorded, so that `sgrl inspect` can say it applied.
+  if (agent.rule == AgentSizing::Tile && (!options.robotRadius || !options.safetyDistance))
+    input.bakeInfo.push_back({"agent_defaults", jsonText("tile")});
+
   Result<NavAsset> built = NavAsset::build(std::move(input), [&](NavBuildStage buildStage) {
     if (buildStage != NavBuildStage::Done) beginStage(navBuildStageName(buildStage));
   });
   if (!built) {
     beginStage("");
-    return Error{"cannot bake '" + options.mapPath + "': " + built.message() +
-                 " (sgrl bake options: --robot-radius, --safety, --cell-size, --downsample)"};
+    const std::string from = "radius " + output.robotRadiusFrom + ", safety " + output.safetyDistanceFrom;
+    const std::string hint = agent.rule == AgentSizing::Paper && (!options.robotRadius || !options.safetyDistance)
+                                 ? "; the paper's agent (0.3 + 0.9) closes one-tile doors, --agent tile sizes it "
+                                   "for tiles"
+                                 : "";
+    return Error{"cannot bake '" + options.mapPath + "': " + built.message() + " (" + from + hint +
+                 "; sgrl bake options: --robot-radius, --safety, --agent, --cell-size, --downsample)"};
   }
   beginStage("write");
   output.bytes = built->serialize();

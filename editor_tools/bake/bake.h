@@ -6,9 +6,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "import/agent_defaults.h"
 #include "import/import_map.h"
 #include "sgrl/nav_asset.h"
 #include "sgrl/result.h"
@@ -31,8 +33,12 @@ struct BakeOptions {
   int downsample = 1;  ///< merge N x N cells into one, >= 1
   DownsamplePolicy downsamplePolicy = DownsamplePolicy::AnyBlocked;
   BakeUnits units = BakeUnits::Map;
-  double robotRadius = 0.3;                              ///< world units of the baked level (after --units)
-  double safetyDistance = 0.9;                           ///< world units of the baked level
+  /// Robot radius and safety distance in world units of the baked level (after --units); a value given here
+  /// wins, an unset one comes from agentSizing (import/agent_defaults.h). CLI: --robot-radius, --safety.
+  std::optional<double> robotRadius, safetyDistance;
+  /// The default agent: Paper (0.3 and 0.9 world units, the library's default), Tile (1/3 and 1/10 of a tile)
+  /// or ByMapKind (Tile for LDtk projects, Paper otherwise; `sgrl bake`'s default). CLI: --agent.
+  AgentSizing agentSizing = AgentSizing::Paper;
   ClearanceRule clearance = ClearanceRule::CellCentres;  ///< what the alert threshold is measured to
   NavGraphKind graph = NavGraphKind::Hierarchy;
   SubgoalHierarchySettings hierarchy;
@@ -51,6 +57,8 @@ struct BakeOutput {
   std::vector<std::uint8_t> bytes;  ///< the .nav file
   std::vector<BakeStageTime> stages;
   std::string sourceFormat;  ///< importer name
+  /// Where the radius and safety came from: "given", "tile" or "paper" (for each: given, or that default).
+  std::string robotRadiusFrom, safetyDistanceFrom;
 };
 
 /// Called as each stage begins, with its name.

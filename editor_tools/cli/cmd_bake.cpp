@@ -28,7 +28,11 @@ struct BakeCommandOptions {
   std::string graph = "hierarchy";
   std::string policies;
   double tableLimitMiB = static_cast<double>(SubgoalHierarchySettings{}.distanceTableByteLimit) / (1 << 20);
-  ImportFlags import;  ///< --collision-layer, --collision-objects, --coverage
+  ImportFlags import;  ///< --collision-layer, --collision-objects, --coverage, --intgrid-value, --ldtk-level
+  double robotRadius = tools::kPaperRobotRadius, safetyDistance = tools::kPaperSafetyDistance;
+  CLI::Option* robotRadiusOption = nullptr;
+  CLI::Option* safetyOption = nullptr;
+  std::string agent = "auto";
   bool json = false;
   bool quiet = false;
 };
@@ -75,6 +79,13 @@ int run(BakeCommandOptions& options) {
     return badInput("--table-limit is not valid; expected 0..1048576 MiB");
   bake.hierarchy.distanceTableByteLimit = static_cast<std::size_t>(options.tableLimitMiB * (1 << 20));
   if (Status parsed = parsePolicies(options.policies, bake); !parsed) return badInput(parsed.message());
+  const std::optional<tools::AgentSizing> agent = tools::parseAgentSizing(options.agent);
+  if (!agent)
+    return badInput("--agent '" + options.agent +
+                    "' is not valid; expected auto (by kind of map), tile (sized for tiles) or paper (0.3 + 0.9)");
+  bake.agentSizing = *agent;
+  if (options.robotRadiusOption->count() > 0) bake.robotRadius = options.robotRadius;
+  if (options.safetyOption->count() > 0) bake.safetyDistance = options.safetyDistance;
   if (Status flags = applyImportFlags(options.import, bake.mapPath, bake.import); !flags)
     return badInput(flags.message());
   if (options.output.empty()) return badInput("no output file given; pass -o level.nav");
@@ -116,6 +127,9 @@ int run(BakeCommandOptions& options) {
     report["edges"] = asset.edgeCount();
     report["alert"] = {{"robot_radius", asset.alert().robotRadius},
                        {"safety_distance", asset.alert().safetyDistance},
+                       {"agent", options.agent},
+                       {"robot_radius_from", baked->robotRadiusFrom},
+                       {"safety_distance_from", baked->safetyDistanceFrom},
                        {"clearance", clearanceRuleName(asset.alert().clearance)},
                        {"alert_cells", alertCellCount(asset.distanceMap(), asset.alert())}};
     nlohmann::ordered_json stages = nlohmann::ordered_json::object();
@@ -132,8 +146,8 @@ int run(BakeCommandOptions& options) {
               bake.mapPath.c_str(), baked->sourceFormat.c_str());
   std::printf("grid:      %d x %d cells, cell size %g, origin (%g, %g)\n", grid.width(), grid.height(), grid.cellSize(),
               grid.origin().x, grid.origin().y);
-  std::printf("alert:     radius %g + safety %g%s, %zu alert cells\n", asset.alert().robotRadius,
-              asset.alert().safetyDistance,
+  std::printf("alert:     radius %g (%s) + safety %g (%s)%s, %zu alert cells\n", asset.alert().robotRadius,
+              baked->robotRadiusFrom.c_str(), asset.alert().safetyDistance, baked->safetyDistanceFrom.c_str(),
               asset.alert().clearance == ClearanceRule::CellFaces ? " (to cell faces)" : "",
               alertCellCount(asset.distanceMap(), asset.alert()));
   std::printf("graph:     %s, %zu subgoals, %zu edges\n", asset.graphDescription().c_str(), asset.subgoalCount(),
@@ -170,10 +184,17 @@ const CommandRegistration registration{
                      "World units of the level: map (the map's own: metres for ROS maps, cells otherwise) or cells "
                      "(one cell is one unit, origin 0, as the paper's building maps)")
           ->capture_default_str();
-      sub.add_option("--robot-radius", bake.robotRadius, "Robot radius in world units of the level (> 0)")
-          ->capture_default_str();
-      sub.add_option("--safety", bake.safetyDistance,
-                     "Safety distance in world units (>= 0); cells closer than radius + safety are alert cells")
+      options->robotRadiusOption =
+          sub.add_option("--robot-radius", options->robotRadius,
+                         "Robot radius in world units of the level (> 0); default from --agent");
+      options->safetyOption =
+          sub.add_option("--safety", options->safetyDistance,
+                         "Safety distance in world units (>= 0); cells closer than radius + safety are alert cells; "
+                         "default from --agent");
+      sub.add_option("--agent", options->agent,
+                     "Default agent size when --robot-radius / --safety are not given: auto (LDtk projects: tile; "
+                     "other maps: paper), tile (radius 1/3 and safety 1/10 of a tile, so one-tile doors stay open) "
+                     "or paper (radius 0.3, safety 0.9 world units, the paper's robot)")
           ->capture_default_str();
       sub.add_option("--clearance", options->clearance, kClearanceHelp)->capture_default_str();
       sub.add_option("--graph", options->graph,

@@ -103,6 +103,8 @@ int run(const InspectOptions& options) {
   for (const NavSectionInfo& section : asset.sections()) fileSize = std::max(fileSize, section.offset + section.size);
   const std::size_t alertCells = alertCellCount(asset.distanceMap(), asset.alert());
   const std::size_t plannable = asset.planningGrid().cellCount() - asset.planningGrid().blockedCount();
+  // Recorded by sgrl bake only when the tile-sized default applied (import/agent_defaults.h).
+  const bool tileSized = asset.bakeValue("agent_defaults") == "\"tile\"";
 
   nlohmann::ordered_json graph = {{"kind", navGraphKindName(asset.graphKind())},
                                   {"description", asset.graphDescription()},
@@ -132,12 +134,13 @@ int run(const InspectOptions& options) {
     report["graph_details"] = graph;
     report["subgoals"] = asset.subgoalCount();
     report["edges"] = asset.edgeCount();
-    report["alert"] = {{"robot_radius", asset.alert().robotRadius},
-                       {"safety_distance", asset.alert().safetyDistance},
-                       {"clearance", clearanceRuleName(asset.alert().clearance)},
-                       {"threshold", asset.alert().threshold()},
-                       {"alert_cells", alertCells},
-                       {"plannable_cells", plannable}};
+    report["alert"] = nlohmann::ordered_json{{"robot_radius", asset.alert().robotRadius},
+                                             {"safety_distance", asset.alert().safetyDistance},
+                                             {"clearance", clearanceRuleName(asset.alert().clearance)},
+                                             {"threshold", asset.alert().threshold()},
+                                             {"alert_cells", alertCells},
+                                             {"plannable_cells", plannable}};
+    if (tileSized) report["alert"]["agent_defaults"] = "tile";
     nlohmann::ordered_json sections = nlohmann::ordered_json::array();
     for (const NavSectionInfo& section : asset.sections())
       sections.push_back({{"type", section.type},
@@ -163,9 +166,10 @@ int run(const InspectOptions& options) {
                 section.known ? "" : "  (unknown, skipped)");
   std::printf("grid:      %d x %d cells, cell size %g, origin (%g, %g), %zu blocked\n", grid.width(), grid.height(),
               grid.cellSize(), grid.origin().x, grid.origin().y, grid.blockedCount());
-  std::printf("alert:     robot radius %g + safety %g = %g%s; %zu alert cells, %zu plannable cells\n",
+  std::printf("alert:     robot radius %g + safety %g = %g%s%s; %zu alert cells, %zu plannable cells\n",
               asset.alert().robotRadius, asset.alert().safetyDistance, asset.alert().threshold(),
-              asset.alert().clearance == ClearanceRule::CellFaces ? " (to cell faces)" : "", alertCells, plannable);
+              asset.alert().clearance == ClearanceRule::CellFaces ? " (to cell faces)" : "",
+              tileSized ? " (the default agent sized for tiles)" : "", alertCells, plannable);
   std::printf("graph:     %s, %zu subgoals, %zu edges", asset.graphDescription().c_str(), asset.subgoalCount(),
               asset.edgeCount());
   if (graph.contains("global_subgoals"))

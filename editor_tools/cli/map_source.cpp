@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "import/agent_defaults.h"
 #include "import/import_text.h"
 
 namespace sgrl::cli {
@@ -40,23 +41,28 @@ void addMapSourceOptions(CLI::App& sub, MapSourceOptions& options) {
   options.downsamplePolicyOption = sub.add_option("--downsample-policy", options.downsamplePolicy,
                                                   "When a merged cell is blocked: any (conservative), majority or all")
                                        ->capture_default_str();
-  options.robotRadiusOption =
-      sub.add_option("--robot-radius", options.robotRadius, "Robot radius in world units (> 0) for alert areas")
-          ->capture_default_str();
+  options.robotRadiusOption = sub.add_option("--robot-radius", options.robotRadius,
+                                             "Robot radius in world units (> 0) for alert areas; default from --agent")
+                                  ->capture_default_str();
   options.safetyOption =
-      sub.add_option("--safety", options.safetyDistance,
-                     "Safety distance in world units (>= 0); alert cells are closer than radius + safety")
+      sub.add_option(
+             "--safety", options.safetyDistance,
+             "Safety distance in world units (>= 0); alert cells are closer than radius + safety; default from --agent")
           ->capture_default_str();
   options.clearanceOption = sub.add_option("--clearance", options.clearance, kClearanceHelp)->capture_default_str();
+  options.agentOption = sub.add_option("--agent", options.agent,
+                                       "Default --robot-radius / --safety: auto (LDtk projects: tile; other maps: "
+                                       "paper), tile (1/3 and 1/10 of a tile) or paper (0.3 and 0.9 world units)")
+                            ->capture_default_str();
   addImportFlags(sub, options.import);
 }
 
 namespace {
 
 Result<MapSource> loadNavSource(const MapSourceOptions& options) {
-  std::vector<const CLI::Option*> fixedAtBake = {options.downsampleOption, options.downsamplePolicyOption,
+  std::vector<const CLI::Option*> fixedAtBake = {options.downsampleOption,  options.downsamplePolicyOption,
                                                  options.robotRadiusOption, options.safetyOption,
-                                                 options.clearanceOption};
+                                                 options.clearanceOption,   options.agentOption};
   const std::vector<const CLI::Option*> importOptions = options.import.all();
   fixedAtBake.insert(fixedAtBake.end(), importOptions.begin(), importOptions.end());
   for (const CLI::Option* fixed : fixedAtBake)
@@ -70,6 +76,7 @@ Result<MapSource> loadNavSource(const MapSourceOptions& options) {
   source.map.sourcePath = options.path;
   source.map.format = "nav";
   source.alert = asset->alert();
+  source.robotRadiusFrom = source.safetyDistanceFrom = "baked";
   source.asset = std::make_shared<const NavAsset>(std::move(*asset));
   return source;
 }
@@ -90,6 +97,10 @@ Result<MapSource> loadMapSource(const MapSourceOptions& options) {
                  " is not valid; expected a distance >= 0 in world units"};
   const std::optional<ClearanceRule> clearance = parseClearanceRule(options.clearance);
   if (!clearance) return Error{badClearanceMessage(options.clearance)};
+  const std::optional<tools::AgentSizing> agent = tools::parseAgentSizing(options.agent);
+  if (!agent)
+    return Error{"--agent '" + options.agent +
+                 "' is not valid; expected auto (by kind of map), tile (sized for tiles) or paper (0.3 + 0.9)"};
   std::error_code ec;
   if (!std::filesystem::exists(options.path, ec))
     return Error{"map file '" + options.path + "' does not exist (check the path)"};
@@ -104,8 +115,17 @@ Result<MapSource> loadMapSource(const MapSourceOptions& options) {
   if (!imported) return imported.error();
   if (imported->grid.width() <= 0 || imported->grid.height() <= 0)
     return Error{"map file '" + options.path + "' has no cells"};
-  return MapSource{std::move(*imported), AlertSettings{options.robotRadius, options.safetyDistance, *clearance},
-                   nullptr};
+  // The tile is a source cell: the grid's cells are `downsample` tiles wide.
+  const double tileSize = imported->grid.cellSize() / options.downsample;
+  const tools::AgentDefaults defaults = tools::agentDefaults(*agent, imported->format, tileSize);
+  const bool radiusGiven = options.robotRadiusOption != nullptr && options.robotRadiusOption->count() > 0;
+  const bool safetyGiven = options.safetyOption != nullptr && options.safetyOption->count() > 0;
+  MapSource source{std::move(*imported),
+                   AlertSettings{radiusGiven ? options.robotRadius : defaults.robotRadius,
+                                 safetyGiven ? options.safetyDistance : defaults.safetyDistance, *clearance},
+                   radiusGiven ? "given" : tools::agentSizingName(defaults.rule),
+                   safetyGiven ? "given" : tools::agentSizingName(defaults.rule), nullptr};
+  return source;
 }
 
 Result<DistanceMap> buildDistanceMap(const MapSource& source) {

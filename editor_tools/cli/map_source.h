@@ -27,6 +27,7 @@ struct MapSourceOptions {
   double robotRadius = AlertSettings{}.robotRadius;
   double safetyDistance = AlertSettings{}.safetyDistance;
   std::string clearance = "centres";  ///< --clearance (clearance_option.h)
+  std::string agent = "auto";         ///< --agent: the default radius and safety (import/agent_defaults.h)
   ImportFlags import;                 ///< --collision-layer, --collision-objects, --coverage
   /// The options that a .nav fixes at bake time (set by addMapSourceOptions; an error
   /// names any of them given with a .nav).
@@ -35,17 +36,19 @@ struct MapSourceOptions {
   CLI::Option* robotRadiusOption = nullptr;
   CLI::Option* safetyOption = nullptr;
   CLI::Option* clearanceOption = nullptr;
+  CLI::Option* agentOption = nullptr;
 };
 
-/// Adds <map> (a map file or a .nav), --downsample, --downsample-policy, --robot-radius, --safety and the
-/// Tiled flags of import_flags.h to `sub`.
+/// Adds <map> (a map file or a .nav), --downsample, --downsample-policy, --robot-radius, --safety, --agent and
+/// the map-reading flags of import_flags.h to `sub`.
 void addMapSourceOptions(CLI::App& sub, MapSourceOptions& options);
 
 /// A loaded map and the alert settings the options asked for.
 struct MapSource {
   tools::ImportedMap map;  ///< for a .nav: its grid, format "nav"
   AlertSettings alert;
-  std::shared_ptr<const NavAsset> asset;  ///< the baked level, or null for a map file
+  std::string robotRadiusFrom, safetyDistanceFrom;  ///< "given", "tile" or "paper" ("baked" for a .nav)
+  std::shared_ptr<const NavAsset> asset;            ///< the baked level, or null for a map file
 };
 
 /// True when path names a baked level (extension .nav, any case).

@@ -1,0 +1,45 @@
+#pragma once
+// The agent a level is baked for when --robot-radius and --safety are not given: sized for
+// the kind of map (docs/tutorial-baking.md, "The agent's default size"). A tilemap's NPC is
+// about a third of a tile wide and its doors are one tile wide, so the paper's robot
+// (radius 0.3, safety 0.9 world units: 1.2 cells of clearance) would close every door.
+
+#include <optional>
+#include <string>
+
+namespace sgrl::tools {
+
+enum class AgentSizing {
+  ByMapKind,  ///< Tile for tilemaps (isTileSizedByDefault), Paper for the others
+  Tile,       ///< radius kTileRadiusShare, safety kTileSafetyShare of a tile
+  Paper,      ///< the paper's robot: kPaperRobotRadius and kPaperSafetyDistance world units
+};
+
+inline constexpr double kPaperRobotRadius = 0.3;       ///< world units (metres on ROS maps, cells otherwise)
+inline constexpr double kPaperSafetyDistance = 0.9;    ///< world units
+inline constexpr double kTileRadiusShare = 1.0 / 3.0;  ///< of a tile: an NPC about a third of a tile wide
+inline constexpr double kTileSafetyShare = 0.1;        ///< of a tile
+
+/// The size chosen, and which rule chose it.
+struct AgentDefaults {
+  double robotRadius = kPaperRobotRadius;
+  double safetyDistance = kPaperSafetyDistance;
+  AgentSizing rule = AgentSizing::Paper;  ///< Tile or Paper (never ByMapKind)
+};
+
+/// True for the importer formats whose levels get the tile-sized agent under ByMapKind:
+/// "ldtk". Tiled maps keep the paper's agent by default, because the bundled office (a
+/// Tiled map, the paper's own course) and every result baked from it rely on it; give
+/// --agent tile for a game's Tiled map.
+bool isTileSizedByDefault(const std::string& format);
+
+/// The defaults for a map of importer `format` whose tile (source cell) is `tileSize` world
+/// units of the level (> 0).
+AgentDefaults agentDefaults(AgentSizing sizing, const std::string& format, double tileSize);
+
+/// "auto", "tile", "paper".
+const char* agentSizingName(AgentSizing sizing);
+/// The inverse of agentSizingName; nullopt for other text.
+std::optional<AgentSizing> parseAgentSizing(const std::string& name);
+
+}  // namespace sgrl::tools
