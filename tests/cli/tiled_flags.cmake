@@ -58,6 +58,24 @@ foreach(check IN ITEMS "top;11111111111111111111" "bottom;11111111111111111111" 
   endif()
 endforeach()
 
+# Collision-editor shapes (tests/data/tiled/forest.tmj, make_forest.py): the fence's shapes
+# are the top 6 px of its tiles, flipped vertically along the bottom, so rows 1 and 12 block
+# from column 1 to 22; the hedge of column 11 leaves its gap at row 7; the Ground tiles
+# (no shapes) block nothing, so rows 0 and 13 are free.
+export_rows("${SOURCE_DIR}/tests/data/tiled/forest.tmj" forest)
+list(GET forest 0 forest_top)
+list(GET forest 1 forest_fence)
+list(GET forest 12 forest_fence_flipped)
+list(GET forest 7 forest_gap)
+foreach(check IN ITEMS "forest_top;000000000000000000000000" "forest_fence;011111111111111111111110"
+                       "forest_fence_flipped;011111111111111111111110" "forest_gap;010000000000000000000010")
+  list(GET check 0 name)
+  list(GET check 1 expected)
+  if(NOT "${${name}}" STREQUAL expected)
+    message(FATAL_ERROR "${name}: ${${name}}, expected ${expected} (collision-editor shapes)")
+  endif()
+endforeach()
+
 # Bad values name the flag and the fix.
 expect_bad_input("--coverage 'most' is not valid; expected any or half" export "${JSON_MAP}" --layer grid -o -
                  ${WALLS} --coverage most)
