@@ -196,11 +196,11 @@ Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& pro
     beginStage("");
     const std::string from = "radius " + output.robotRadiusFrom + ", safety " + output.safetyDistanceFrom;
     const std::string hint = agent.rule == AgentSizing::Paper && (!options.robotRadius || !options.safetyDistance)
-                                 ? "; the paper's agent (0.3 + 0.9) closes one-tile doors, --agent tile sizes it "
+                                 ? "; the paper's agent (0.3 + 0.9) closes one-tile doors, --agent-size tile sizes it "
                                    "for tiles"
                                  : "";
     return Error{"cannot bake '" + options.mapPath + "': " + built.message() + " (" + from + hint +
-                 "; sgrl bake options: --robot-radius, --safety, --agent, --cell-size, --downsample)"};
+                 "; sgrl bake options: --robot-radius, --safety, --agent-size, --cell-size, --downsample)"};
   }
   beginStage("write");
   output.bytes = built->serialize();

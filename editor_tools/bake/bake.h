@@ -37,7 +37,7 @@ struct BakeOptions {
   /// wins, an unset one comes from agentSizing (import/agent_defaults.h). CLI: --robot-radius, --safety.
   std::optional<double> robotRadius, safetyDistance;
   /// The default agent: Paper (0.3 and 0.9 world units, the library's default), Tile (1/3 and 1/10 of a tile)
-  /// or ByMapKind (Tile for LDtk projects, Paper otherwise; `sgrl bake`'s default). CLI: --agent.
+  /// or ByMapKind (Tile for LDtk projects, Paper otherwise; `sgrl bake`'s default). CLI: --agent-size.
   AgentSizing agentSizing = AgentSizing::Paper;
   ClearanceRule clearance = ClearanceRule::CellCentres;  ///< what the alert threshold is measured to
   NavGraphKind graph = NavGraphKind::Hierarchy;

@@ -81,7 +81,7 @@ int run(BakeCommandOptions& options) {
   if (Status parsed = parsePolicies(options.policies, bake); !parsed) return badInput(parsed.message());
   const std::optional<tools::AgentSizing> agent = tools::parseAgentSizing(options.agent);
   if (!agent)
-    return badInput("--agent '" + options.agent +
+    return badInput("--agent-size '" + options.agent +
                     "' is not valid; expected auto (by kind of map), tile (sized for tiles) or paper (0.3 + 0.9)");
   bake.agentSizing = *agent;
   if (options.robotRadiusOption->count() > 0) bake.robotRadius = options.robotRadius;
@@ -127,7 +127,7 @@ int run(BakeCommandOptions& options) {
     report["edges"] = asset.edgeCount();
     report["alert"] = {{"robot_radius", asset.alert().robotRadius},
                        {"safety_distance", asset.alert().safetyDistance},
-                       {"agent", options.agent},
+                       {"agent_size", options.agent},
                        {"robot_radius_from", baked->robotRadiusFrom},
                        {"safety_distance_from", baked->safetyDistanceFrom},
                        {"clearance", clearanceRuleName(asset.alert().clearance)},
@@ -186,12 +186,12 @@ const CommandRegistration registration{
           ->capture_default_str();
       options->robotRadiusOption =
           sub.add_option("--robot-radius", options->robotRadius,
-                         "Robot radius in world units of the level (> 0); default from --agent");
+                         "Robot radius in world units of the level (> 0); default from --agent-size");
       options->safetyOption =
           sub.add_option("--safety", options->safetyDistance,
                          "Safety distance in world units (>= 0); cells closer than radius + safety are alert cells; "
-                         "default from --agent");
-      sub.add_option("--agent", options->agent,
+                         "default from --agent-size");
+      sub.add_option("--agent-size", options->agent,
                      "Default agent size when --robot-radius / --safety are not given: auto (LDtk projects: tile; "
                      "other maps: paper), tile (radius 1/3 and safety 1/10 of a tile, so one-tile doors stay open) "
                      "or paper (radius 0.3, safety 0.9 world units, the paper's robot)")

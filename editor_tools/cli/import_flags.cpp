@@ -65,8 +65,9 @@ Status applyImportFlags(const ImportFlags& flags, const std::string& mapPath, to
     if (filter.empty()) return Error{"--collision-objects '' is not valid; expected an object name or class"};
   for (const std::string& value : flags.intGridValues)
     if (value.empty()) return Error{"--intgrid-value '' is not valid; expected a value's number or identifier"};
-  if (!flags.ldtkOptions.empty() && flags.ldtkOptions[1]->count() > 0 && flags.ldtkLevel.empty())
-    return Error{"--ldtk-level '' is not valid; expected a level's identifier or iid"};
+  for (const CLI::Option* option : flags.ldtkOptions)
+    if (option->get_name() == "--ldtk-level" && option->count() > 0 && flags.ldtkLevel.empty())
+      return Error{"--ldtk-level '' is not valid; expected a level's identifier or iid"};
   if (flags.coverage == "any") {
     options.tiledCoverage = tools::TiledCoverage::Any;
   } else if (flags.coverage == "half") {

@@ -41,16 +41,16 @@ void addMapSourceOptions(CLI::App& sub, MapSourceOptions& options) {
   options.downsamplePolicyOption = sub.add_option("--downsample-policy", options.downsamplePolicy,
                                                   "When a merged cell is blocked: any (conservative), majority or all")
                                        ->capture_default_str();
-  options.robotRadiusOption = sub.add_option("--robot-radius", options.robotRadius,
-                                             "Robot radius in world units (> 0) for alert areas; default from --agent")
-                                  ->capture_default_str();
-  options.safetyOption =
-      sub.add_option(
-             "--safety", options.safetyDistance,
-             "Safety distance in world units (>= 0); alert cells are closer than radius + safety; default from --agent")
+  options.robotRadiusOption =
+      sub.add_option("--robot-radius", options.robotRadius,
+                     "Robot radius in world units (> 0) for alert areas; default from --agent-size")
           ->capture_default_str();
+  options.safetyOption = sub.add_option("--safety", options.safetyDistance,
+                                        "Safety distance in world units (>= 0); alert cells are closer than radius + "
+                                        "safety; default from --agent-size")
+                             ->capture_default_str();
   options.clearanceOption = sub.add_option("--clearance", options.clearance, kClearanceHelp)->capture_default_str();
-  options.agentOption = sub.add_option("--agent", options.agent,
+  options.agentOption = sub.add_option("--agent-size", options.agent,
                                        "Default --robot-radius / --safety: auto (LDtk projects: tile; other maps: "
                                        "paper), tile (1/3 and 1/10 of a tile) or paper (0.3 and 0.9 world units)")
                             ->capture_default_str();
@@ -99,7 +99,7 @@ Result<MapSource> loadMapSource(const MapSourceOptions& options) {
   if (!clearance) return Error{badClearanceMessage(options.clearance)};
   const std::optional<tools::AgentSizing> agent = tools::parseAgentSizing(options.agent);
   if (!agent)
-    return Error{"--agent '" + options.agent +
+    return Error{"--agent-size '" + options.agent +
                  "' is not valid; expected auto (by kind of map), tile (sized for tiles) or paper (0.3 + 0.9)"};
   std::error_code ec;
   if (!std::filesystem::exists(options.path, ec))

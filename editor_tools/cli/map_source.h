@@ -27,7 +27,7 @@ struct MapSourceOptions {
   double robotRadius = AlertSettings{}.robotRadius;
   double safetyDistance = AlertSettings{}.safetyDistance;
   std::string clearance = "centres";  ///< --clearance (clearance_option.h)
-  std::string agent = "auto";         ///< --agent: the default radius and safety (import/agent_defaults.h)
+  std::string agent = "auto";         ///< --agent-size: the default radius and safety (import/agent_defaults.h)
   ImportFlags import;                 ///< --collision-layer, --collision-objects, --coverage
   /// The options that a .nav fixes at bake time (set by addMapSourceOptions; an error
   /// names any of them given with a .nav).
@@ -39,7 +39,7 @@ struct MapSourceOptions {
   CLI::Option* agentOption = nullptr;
 };
 
-/// Adds <map> (a map file or a .nav), --downsample, --downsample-policy, --robot-radius, --safety, --agent and
+/// Adds <map> (a map file or a .nav), --downsample, --downsample-policy, --robot-radius, --safety, --agent-size and
 /// the map-reading flags of import_flags.h to `sub`.
 void addMapSourceOptions(CLI::App& sub, MapSourceOptions& options);
 

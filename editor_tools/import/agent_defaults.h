@@ -30,7 +30,7 @@ struct AgentDefaults {
 /// True for the importer formats whose levels get the tile-sized agent under ByMapKind:
 /// "ldtk". Tiled maps keep the paper's agent by default, because the bundled office (a
 /// Tiled map, the paper's own course) and every result baked from it rely on it; give
-/// --agent tile for a game's Tiled map.
+/// --agent-size tile for a game's Tiled map.
 bool isTileSizedByDefault(const std::string& format);
 
 /// The defaults for a map of importer `format` whose tile (source cell) is `tileSize` world

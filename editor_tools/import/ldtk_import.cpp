@@ -110,6 +110,7 @@ Status readLevels(const json& list, std::vector<Level>& levels, const std::strin
 
 std::vector<std::string> levelNames(const std::vector<Level>& levels) {
   std::vector<std::string> names;
+  names.reserve(levels.size());
   for (const Level& level : levels) names.push_back(level.identifier);
   return names;
 }

@@ -40,7 +40,7 @@ endfunction()
 
 bake_agent(tile 1/3 tile 0.1 tile "${PROJECT_FILE}" --ldtk-level Entrance)
 route("${WORK_DIR}/tile.nav" found)
-bake_agent(paper 0.3 paper 0.9 paper "${PROJECT_FILE}" --ldtk-level Entrance --agent paper)
+bake_agent(paper 0.3 paper 0.9 paper "${PROJECT_FILE}" --ldtk-level Entrance --agent-size paper)
 route("${WORK_DIR}/paper.nav" unreachable)
 bake_agent(given 0.2 given 0.1 tile "${PROJECT_FILE}" --ldtk-level Entrance --robot-radius 0.2)
 # --units cells after --downsample 2: a tile is half a cell, so the agent halves too.
@@ -49,7 +49,7 @@ bake_agent(half 1/6 tile 0.05 tile "${PROJECT_FILE}" --ldtk-level Cellar --downs
 # Other kinds keep the paper's agent unless asked: the Tiled office (and so the demo), MovingAI.
 bake_agent(office 0.3 paper 0.9 paper "${SOURCE_DIR}/samples/office/office.tmj")
 bake_agent(movingai 0.3 paper 0.9 paper "${SOURCE_DIR}/tests/data/movingai/rmtst01.map")
-bake_agent(shooter 1/3 tile 0.1 tile "${SOURCE_DIR}/tests/data/tiled/shooter.tmj" --agent tile
+bake_agent(shooter 1/3 tile 0.1 tile "${SOURCE_DIR}/tests/data/tiled/shooter.tmj" --agent-size tile
            --collision-layer Obstacles --collision-objects wall)
 
 # inspect says so for the tile-sized level only.
@@ -78,14 +78,14 @@ if(NOT direct STREQUAL "found" OR NOT direct_radius MATCHES "^0[.]3333333333333"
 endif()
 
 # Bad values, and a level the agent closes: the message names the radius, safety and where they came from.
-expect_bad_input("--agent 'big' is not valid; expected auto (by kind of map), tile (sized for tiles) or paper"
-                 bake "${PROJECT_FILE}" --ldtk-level Entrance -o "${WORK_DIR}/x.nav" --agent big)
-expect_bad_input("--agent does not apply to the baked level" path "${WORK_DIR}/tile.nav" --from 2.5,6.5
-                 --to 17.5,2.5 --agent tile)
+expect_bad_input("--agent-size 'big' is not valid; expected auto (by kind of map), tile (sized for tiles) or paper"
+                 bake "${PROJECT_FILE}" --ldtk-level Entrance -o "${WORK_DIR}/x.nav" --agent-size big)
+expect_bad_input("--agent-size does not apply to the baked level" path "${WORK_DIR}/tile.nav" --from 2.5,6.5
+                 --to 17.5,2.5 --agent-size tile)
 # Cellar's cell farthest from a wall is 2 cells across and 1 down from a pillar: sqrt(5) = 2.23607.
 expect_bad_input("robot radius 3 + safety distance 0.1 leaves no free cell on the map (its largest distance to an \
 obstacle is 2.23607 world units); use a smaller radius or safety distance, or finer cells (radius given, safety tile"
                  bake "${PROJECT_FILE}" --ldtk-level Cellar -o "${WORK_DIR}/x.nav" --quiet --robot-radius 3)
-expect_bad_input("(radius paper, safety given; the paper's agent (0.3 + 0.9) closes one-tile doors, --agent tile" bake "${PROJECT_FILE}" --ldtk-level Cellar
-                 -o "${WORK_DIR}/x.nav" --quiet --agent paper --safety 2.5)
+expect_bad_input("(radius paper, safety given; the paper's agent (0.3 + 0.9) closes one-tile doors, --agent-size tile" bake "${PROJECT_FILE}" --ldtk-level Cellar
+                 -o "${WORK_DIR}/x.nav" --quiet --agent-size paper --safety 2.5)
 message(STATUS "agent defaults: tile-sized for LDtk (doors open), paper for the office and MovingAI, given wins")
