@@ -1,7 +1,10 @@
 // Tiled JSON maps (.tmj/.json) and JSON tilesets (.tsj).
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 #include "import/import_text.h"
+#include "import/json_fields.h"
 #include "import/tiled_common.h"
 #include "import/tiled_import.h"
 
@@ -10,71 +13,79 @@ namespace sgrl::tools {
 namespace {
 
 using detail::importError;
+using detail::intField;
+using detail::optionalReal;
+using detail::optionalString;
 using nlohmann::json;
 
-Result<std::int64_t> intField(const json& object, const char* key, const std::string& source,
-                              const std::string& where) {
-  const auto it = object.find(key);
-  if (it == object.end()) return importError(source, where + ", field '" + key + "'", "missing; expected an integer");
-  if (!it->is_number_integer())
-    return importError(source, where + ", field '" + key + "'",
-                       "is " + std::string(it->type_name()) + "; expected an integer");
-  if (it->is_number_unsigned()) {
-    const auto value = it->get<std::uint64_t>();
-    if (value > static_cast<std::uint64_t>(detail::kMaxImportCells))
-      return importError(source, where + ", field '" + key + "'", std::to_string(value) + " is too large");
-    return static_cast<std::int64_t>(value);
-  }
-  return it->get<std::int64_t>();
-}
+// A property's value as text: strings as they are, bools "true"/"false", numbers as written.
+std::string propertyText(const json& value) { return value.is_string() ? value.get<std::string>() : value.dump(); }
 
-Result<std::string> optionalString(const json& object, const char* key, const std::string& source,
-                                   const std::string& where) {
-  const auto it = object.find(key);
-  if (it == object.end() || it->is_null()) return std::string();
-  if (!it->is_string())
-    return importError(source, where + ", field '" + key + "'",
-                       "is " + std::string(it->type_name()) + "; expected a string");
-  return it->get<std::string>();
-}
-
-// A number that may be absent (then `fallback`), integer or real.
-Result<double> optionalReal(const json& object, const char* key, const std::string& source, const std::string& where,
-                            double fallback = 0.0) {
-  const auto it = object.find(key);
-  if (it == object.end() || it->is_null()) return fallback;
-  if (!it->is_number())
-    return importError(source, where + ", field '" + key + "'",
-                       "is " + std::string(it->type_name()) + "; expected a number");
-  return it->get<double>();
-}
-
-bool truthyJson(const json& value) {
-  if (value.is_boolean()) return value.get<bool>();
-  if (value.is_string()) return detail::tiledTruthy(value.get<std::string>());
-  if (value.is_number_integer()) return value.get<std::int64_t>() == 1;
-  return false;
-}
-
-// Tiled >= 1.2 writes [{name, type, value}]; older files {name: value}.
-bool hasTrueProperty(const json& owner, const std::string& property) {
+// A layer's, tile's or object's custom properties as (name, text): Tiled >= 1.2 writes [{name, type, value}].
+std::vector<std::pair<std::string, std::string>> readProperties(const json& owner) {
+  std::vector<std::pair<std::string, std::string>> out;
   const auto it = owner.find("properties");
-  if (it == owner.end()) return false;
+  if (it == owner.end()) return out;
   if (it->is_array()) {
     for (const json& entry : *it)
-      if (entry.is_object() && entry.value("name", json()).is_string() &&
-          entry["name"].get<std::string>() == property && entry.contains("value") && truthyJson(entry["value"]))
-        return true;
-    return false;
+      if (entry.is_object() && entry.value("name", json()).is_string() && entry.contains("value"))
+        out.push_back({entry["name"].get<std::string>(), propertyText(entry["value"])});
+  } else if (it->is_object()) {
+    for (const auto& [name, value] : it->items()) out.push_back({name, propertyText(value)});
   }
-  if (it->is_object()) return it->contains(property) && truthyJson((*it)[property]);
-  return false;
+  return out;
+}
+
+bool hasTrueProperty(const json& owner, const std::string& property) {
+  const auto properties = readProperties(owner);
+  return std::any_of(properties.begin(), properties.end(),
+                     [&](const auto& entry) { return entry.first == property && detail::tiledTruthy(entry.second); });
+}
+
+Result<detail::TiledObject> readObject(const json& entry, const std::string& source, const std::string& where);
+
+// The shapes Tiled's collision editor drew on one tile (its "objectgroup"), with the tile's
+// own image size (image collection tilesets).
+Status readTileShapes(const json& tile, std::uint32_t id, detail::TiledTilesetCollision& collision,
+                      const std::string& source, const std::string& where) {
+  const auto group = tile.find("objectgroup");
+  if (group == tile.end() || group->is_null()) return Status::success();
+  if (!group->is_object()) return importError(source, where + ", field 'objectgroup'", "expected an object layer");
+  const auto objects = group->find("objects");
+  if (objects == group->end() || objects->is_null()) return Status::success();
+  if (!objects->is_array()) return importError(source, where + ", field 'objectgroup'.objects", "expected an array");
+  if (objects->empty()) return Status::success();
+  detail::TiledTileShapes shapes;
+  shapes.id = id;
+  for (auto [key, target] : {std::pair{"imagewidth", &shapes.width}, {"imageheight", &shapes.height}}) {
+    auto value = optionalReal(tile, key, source, where);
+    if (!value) return value.error();
+    *target = *value;
+  }
+  for (std::size_t i = 0; i < objects->size(); ++i) {
+    auto object = readObject((*objects)[i], source, where + ", objectgroup.objects[" + std::to_string(i) + "]");
+    if (!object) return object.error();
+    shapes.objects.push_back(std::move(*object));
+  }
+  collision.shapes.push_back(std::move(shapes));
+  return Status::success();
 }
 
 Result<detail::TiledTilesetCollision> collisionTileIds(const json& tileset, const std::string& property,
                                                        const std::string& source, const std::string& where) {
   if (!tileset.is_object()) return importError(source, where, "expected a tileset object");
   detail::TiledTilesetCollision collision;
+  for (auto [key, target] : {std::pair{"tilewidth", &collision.tileWidth}, {"tileheight", &collision.tileHeight}}) {
+    auto value = optionalReal(tileset, key, source, where);
+    if (!value) return value.error();
+    *target = *value;
+  }
+  if (const auto offset = tileset.find("tileoffset"); offset != tileset.end() && offset->is_object())
+    for (auto [key, target] : {std::pair{"x", &collision.offsetX}, {"y", &collision.offsetY}}) {
+      auto value = optionalReal(*offset, key, source, where + ", field 'tileoffset'");
+      if (!value) return value.error();
+      *target = *value;
+    }
   std::vector<std::uint32_t>& ids = collision.ids;
   if (const auto tiles = tileset.find("tiles"); tiles != tileset.end()) {
     if (!tiles->is_array()) return importError(source, where + ", field 'tiles'", "expected an array");
@@ -87,10 +98,8 @@ Result<detail::TiledTilesetCollision> collisionTileIds(const json& tileset, cons
       if (*id < 0 || *id > detail::kTiledGidMask)
         return importError(source, tileWhere + ", field 'id'", "is out of range");
       if (hasTrueProperty(tile, property)) ids.push_back(static_cast<std::uint32_t>(*id));
-      if (const auto shapes = tile.find("objectgroup"); shapes != tile.end() && shapes->is_object()) {
-        const auto objects = shapes->find("objects");
-        collision.hasShapes |= objects != shapes->end() && objects->is_array() && !objects->empty();
-      }
+      if (Status ok = readTileShapes(tile, static_cast<std::uint32_t>(*id), collision, source, tileWhere); !ok)
+        return ok.error();
     }
   }
   if (const auto old = tileset.find("tileproperties"); old != tileset.end() && old->is_object()) {
@@ -99,7 +108,8 @@ Result<detail::TiledTilesetCollision> collisionTileIds(const json& tileset, cons
       if (!id || *id < 0 || *id > detail::kTiledGidMask)
         return importError(source, where + ", field 'tileproperties'",
                            "key " + detail::quoted(key) + " is not a tile id");
-      if (properties.is_object() && properties.contains(property) && truthyJson(properties[property]))
+      if (properties.is_object() && properties.contains(property) &&
+          detail::tiledTruthy(propertyText(properties[property])))
         ids.push_back(static_cast<std::uint32_t>(*id));
     }
   }
@@ -119,7 +129,6 @@ Status readTilesets(const json& root, detail::TiledMapData& map, const std::stri
     auto sourceFile = optionalString(tileset, "source", path, where);
     if (!sourceFile) return sourceFile.error();
     Result<detail::TiledTilesetCollision> collision = detail::TiledTilesetCollision{};
-    std::string name = *sourceFile;
     if (!sourceFile->empty()) {
       collision =
           detail::loadExternalTileset(detail::resolveRelative(detail::parentFolder(path), *sourceFile), property);
@@ -128,10 +137,8 @@ Status readTilesets(const json& root, detail::TiledMapData& map, const std::stri
     } else {
       collision = collisionTileIds(tileset, property, path, where);
       if (!collision) return collision.error();
-      auto ownName = optionalString(tileset, "name", path, where);
-      name = ownName && !ownName->empty() ? *ownName : where;
     }
-    if (Status added = detail::addTilesetCollision(map, *firstGid, *collision, name, path, where); !added) return added;
+    if (Status added = detail::addTilesetCollision(map, *firstGid, *collision, path, where); !added) return added;
   }
   return Status::success();
 }
@@ -153,7 +160,7 @@ Result<std::vector<std::uint32_t>> readData(const json& owner, const detail::Til
       const json& gid = (*data)[i];
       if (!gid.is_number_integer() || gid.get<std::int64_t>() < 0 || gid.get<std::uint64_t>() > 0xFFFFFFFFull)
         return importError(source, dataWhere + "[" + std::to_string(i) + "]", "expected an unsigned 32-bit tile GID");
-      gids.push_back(static_cast<std::uint32_t>(gid.get<std::uint64_t>()) & detail::kTiledGidMask);
+      gids.push_back(static_cast<std::uint32_t>(gid.get<std::uint64_t>()));  // flip flags kept
     }
     return gids;
   }
@@ -161,7 +168,7 @@ Result<std::vector<std::uint32_t>> readData(const json& owner, const detail::Til
     if (encoding.encoding != "base64")
       return importError(source, where + ", field 'encoding'",
                          "is " + detail::quoted(encoding.encoding) + " but data is a string; expected base64");
-    return detail::decodeTiledData(data->get<std::string>(), encoding, count, source, dataWhere);
+    return detail::decodeTiledGids(data->get<std::string>(), encoding, count, source, dataWhere);
   }
   return importError(source, dataWhere,
                      "is " + std::string(data->type_name()) + "; expected an array or a base64 string");
@@ -253,6 +260,7 @@ Result<std::vector<std::pair<double, double>>> readPoints(const json& list, cons
 Result<detail::TiledObject> readObject(const json& entry, const std::string& source, const std::string& where) {
   if (!entry.is_object()) return importError(source, where, "expected an object");
   detail::TiledObject object;
+  object.properties = readProperties(entry);
   if (entry.contains("id")) {
     auto id = intField(entry, "id", source, where);
     if (!id) return id.error();
@@ -360,16 +368,8 @@ Status readLayers(const json& owner, bool inheritedProperty, double offsetX, dou
   return Status::success();
 }
 
-Result<json> parseJson(std::string_view text, const std::string& path) {
-  try {
-    return json::parse(text.begin(), text.end());
-  } catch (const json::exception& error) {
-    return importError(path, "JSON", std::string("not valid JSON (") + error.what() + ")");
-  }
-}
-
 Result<Grid> parseJsonMap(std::string_view text, const std::string& path, const ImportOptions& options) {
-  auto parsed = parseJson(text, path);
+  auto parsed = detail::parseJson(text, path);
   if (!parsed) return parsed.error();
   const json& root = *parsed;
   if (!root.is_object()) return importError(path, "JSON", "expected a Tiled map object at the top level");
@@ -423,7 +423,7 @@ namespace detail {
 Result<TiledTilesetCollision> parseJsonTilesetText(std::string_view text, const std::string& path,
                                                    const std::string& property) {
   try {
-    auto parsed = parseJson(text, path);
+    auto parsed = detail::parseJson(text, path);
     if (!parsed) return parsed.error();
     return collisionTileIds(*parsed, property, path, "tileset");
   } catch (const std::exception& error) {
