@@ -82,7 +82,7 @@ Status LevelTrainingSettings::validate() const {
 Result<LevelPolicyChoice> chooseLevelPolicy(const tools::BakeOptions& bake, const NavAsset& baked,
                                             const LevelTrainingSettings& settings, tools::TerminalProgress& progress) {
   if (Status s = settings.validate(); !s) return s.error();
-  const double radius = bake.robotRadius;
+  const double radius = baked.alert().robotRadius;  // the size the level was baked for
   LevelPolicyChoice choice;
   std::vector<NavPolicy> policies{baked.oaPolicy()};
   progress.update("train-policies: evaluating the bake's own OA policy ...");
