@@ -91,6 +91,14 @@ local function spawnNpc(x, y, gx, gy)
   C.sgrl_agent_set_goal(world, id, gx, gy)
 end
 
+local function spawnRandomNpcs(n)
+  for _ = 1, n do
+    local x, y = randomFreePoint()
+    local gx, gy = randomFreePoint()
+    spawnNpc(x, y, gx, gy)
+  end
+end
+
 local function dropBox(x, y)
   local id = ffi.new("sgrl_obstacle_id")
   if C.sgrl_obstacle_add_box(world, x, y, 0.6, 0.6, 0, id) ~= 0 then
@@ -139,13 +147,7 @@ local function scriptedInput(frame)
     spawnNpc(12.5, 30.5, 40.5, 10.5)
   end
   if frame == 90 then dropBox(25.5, 30.0) end
-  if frame == 300 then
-    for _ = 1, 4 do
-      local x, y = randomFreePoint()
-      local gx, gy = randomFreePoint()
-      spawnNpc(x, y, gx, gy)
-    end
-  end
+  if frame == 300 then spawnRandomNpcs(4) end
 end
 
 local function readEvents(now)
@@ -315,11 +317,5 @@ function love.keypressed(key)
     sgrl.check(C.sgrl_world_set_obstacle_planning(world, game.replan and 1 or 0), "obstacle planning")
     print("re-planning and repair " .. (game.replan and "on" or "off"))
   end
-  if key == "n" then
-    for _ = 1, 10 do
-      local x, y = randomFreePoint()
-      local gx, gy = randomFreePoint()
-      spawnNpc(x, y, gx, gy)
-    end
-  end
+  if key == "n" then spawnRandomNpcs(10) end
 end

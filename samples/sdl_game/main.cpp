@@ -96,6 +96,10 @@ void spawnNpc(Game& game, sgrl::Vec2 at, sgrl::Vec2 goal) {
   (void)game.world->setGoal(*id, goal);
 }
 
+void spawnRandomNpcs(Game& game, int count) {
+  for (int i = 0; i < count; ++i) spawnNpc(game, randomFreePoint(game), randomFreePoint(game));
+}
+
 void dropBox(Game& game, sgrl::Vec2 at) {
   constexpr double kHalfSize = 0.6;
   const sgrl::ObstaclePlanning planning =
@@ -159,8 +163,7 @@ void scriptedInput(Game& game, int frame) {
     spawnNpc(game, {12.5, 30.5}, {40.5, 10.5});
   }
   if (frame == 90) dropBox(game, {25.5, 30.0});
-  if (frame == 300)
-    for (int i = 0; i < 4; ++i) spawnNpc(game, randomFreePoint(game), randomFreePoint(game));
+  if (frame == 300) spawnRandomNpcs(game, 4);
 }
 
 void handleEvent(Game& game, const SDL_Event& event, const sdl_game::LevelView& view, bool& quit) {
@@ -178,9 +181,7 @@ void handleEvent(Game& game, const SDL_Event& event, const sdl_game::LevelView& 
       game.replanAndRepair = !game.replanAndRepair;
       std::printf("re-planning and repair %s\n", game.replanAndRepair ? "on" : "off");
       break;
-    case SDLK_n:
-      for (int i = 0; i < 10; ++i) spawnNpc(game, randomFreePoint(game), randomFreePoint(game));
-      break;
+    case SDLK_n: spawnRandomNpcs(game, 10); break;
     default: break;
   }
 }
