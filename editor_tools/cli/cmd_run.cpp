@@ -41,7 +41,6 @@ struct RunOptions {
   std::string handOver;              ///< --hand-over, parsed into agent.handOver
   // The options --agent tight sets unless they are given.
   CLI::Option* radiusOption = nullptr;
-  CLI::Option* handOverOption = nullptr;
   CLI::Option* subgoalToleranceOption = nullptr;
   CLI::Option* lookAheadMarginOption = nullptr;
   bool json = false;
@@ -418,13 +417,11 @@ int run(RunOptions options) {
         "--agent '" + options.agentStyle +
         "' is not valid; expected paper (the paper's agent) or tight (corridors a few agent widths across)");
   if (options.agentStyle == "tight") {
-    const AgentDef tight = tightSpacesAgentDef();
-    options.agent.lookAhead = options.agent.lookAhead || tight.lookAhead;
-    options.agent.straightenPlan = options.agent.straightenPlan || tight.straightenPlan;
-    if (options.handOverOption->count() == 0) options.agent.handOver = tight.arbitration.handOver;
-    if (options.subgoalToleranceOption->count() == 0)
-      options.agent.subgoalTolerance = tight.arbitration.subgoalTolerance;
-    if (options.lookAheadMarginOption->count() == 0) options.agent.lookAheadMargin = tight.lookAheadMargin;
+    // Options given explicitly win (--hand-over is parsed into agent.handOver below).
+    const AgentOptions given = options.agent;
+    options.agent = withTightSpaces(given);
+    if (options.subgoalToleranceOption->count() > 0) options.agent.subgoalTolerance = given.subgoalTolerance;
+    if (options.lookAheadMarginOption->count() > 0) options.agent.lookAheadMargin = given.lookAheadMargin;
   }
   if (options.handOver == "nearest-reading") {
     options.agent.handOver = HandOverRule::NearestReading;
@@ -536,7 +533,7 @@ const CommandRegistration registration{
                      "agent widths across (tightSpacesAgentDef(): --look-ahead with margin 0, --straighten, "
                      "--hand-over blocked-way, --subgoal-tolerance 0.5; options given explicitly win)")
           ->capture_default_str();
-      options->handOverOption = sub.add_option(
+      sub.add_option(
           "--hand-over", options->handOver,
           "When OA may act: nearest-reading (the paper's Figure 5: while the nearest reading is below D_sa; the "
           "default) or blocked-way (only while, besides, the way straight to the subgoal is not clear for the "

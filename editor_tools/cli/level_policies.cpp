@@ -22,14 +22,7 @@ Status outOfRange(const char* flag, double value, const char* limits) {
 AgentOptions evaluationAgent(const LevelTrainingSettings& settings, double radius) {
   AgentOptions agent;
   agent.radius = radius;
-  if (!settings.tightAgent) return agent;
-  const AgentDef tight = tightSpacesAgentDef();
-  agent.lookAhead = tight.lookAhead;
-  agent.lookAheadMargin = tight.lookAheadMargin;
-  agent.straightenPlan = tight.straightenPlan;
-  agent.handOver = tight.arbitration.handOver;
-  agent.subgoalTolerance = tight.arbitration.subgoalTolerance;
-  return agent;
+  return settings.tightAgent ? withTightSpaces(agent) : agent;
 }
 
 /// Drives the seeded routes on asset and scores them.

@@ -55,6 +55,16 @@ std::vector<Vec2> planPoints(Vec2 from, const AgentState& state) {
 
 double defaultTimeLimit(double pathLength) { return 60.0 + 8.0 * pathLength; }
 
+AgentOptions withTightSpaces(AgentOptions base) {
+  const AgentDef tight = tightSpacesAgentDef();
+  base.lookAhead = tight.lookAhead;
+  base.lookAheadMargin = tight.lookAheadMargin;
+  base.straightenPlan = tight.straightenPlan;
+  base.handOver = tight.arbitration.handOver;
+  base.subgoalTolerance = tight.arbitration.subgoalTolerance;
+  return base;
+}
+
 bool placeObstacle(NavWorld& world, const tools::DroppedBox& box, bool replan) {
   const ObstaclePlanning planning = replan ? ObstaclePlanning::Repair : ObstaclePlanning::SensedOnly;
   return world.addObstacle(BoxShape{box.halfWidth, box.halfHeight}, Placement{box.centre, 0.0}, planning).ok();

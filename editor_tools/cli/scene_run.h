@@ -49,6 +49,11 @@ struct AgentOptions {
   double lookAheadMargin = AgentDef{}.lookAheadMargin;               ///< AgentDef::lookAheadMargin
 };
 
+/// base with the options of tightSpacesAgentDef() (look-ahead, straightened plans, the
+/// blocked-way hand-over, subgoal tolerance): `sgrl run --agent tight` and the evaluation
+/// routes of `sgrl bake --train-policies` drive with it.
+AgentOptions withTightSpaces(AgentOptions base);
+
 struct RouteSpec {
   Vec2 from{};
   Vec2 to{};

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "coverage_verdict.h"
 #include "import/import_map.h"
 #include "test_paths.h"
 #include "tiled_object_writer.h"
@@ -66,9 +67,7 @@ double sampledShare(const to::Map& map, const to::ObjectLayer& layer, const to::
   return static_cast<double>(inside) / (kSamples * kSamples);
 }
 
-struct Verdict {
-  int checked = 0, skipped = 0, blocked = 0, mismatches = 0;
-};
+using Verdict = sgrl::test::CoverageVerdict;
 
 // Every cell of the imported grid against the sampled truth of the counted objects.
 Verdict checkAgainstShapes(const sgrl::Grid& grid, const to::Map& map, const std::vector<std::string>& filters,
@@ -89,15 +88,7 @@ Verdict checkAgainstShapes(const sgrl::Grid& grid, const to::Map& map, const std
             mayBlock |= share > 0.5 - kHalfTolerance;
           }
         }
-      const bool blocked = grid.blocked(column, map.height - 1 - row);
-      verdict.blocked += blocked;
-      if (mustBlock == mayBlock) {
-        ++verdict.checked;
-        verdict.mismatches += blocked != mustBlock;
-        if (blocked != mustBlock) ADD_FAILURE() << "tile (" << column << ", " << row << ") blocked " << blocked;
-      } else {
-        ++verdict.skipped;
-      }
+      verdict.record(grid.blocked(column, map.height - 1 - row), mustBlock, mayBlock, column, row);
     }
   return verdict;
 }

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "coverage_verdict.h"
 #include "import/import_map.h"
 #include "test_paths.h"
 #include "tiled_object_writer.h"
@@ -183,9 +184,7 @@ double sampledShare(const Map& map, const Tileset& tileset, const to::Object& sh
   return static_cast<double>(inside) / (kSamples * kSamples);
 }
 
-struct Verdict {
-  int checked = 0, skipped = 0, blocked = 0, mismatches = 0;
-};
+using Verdict = sgrl::test::CoverageVerdict;
 
 // Every cell of the grid against the sampled truth of the shapes of the layer's tiles, each
 // shape judged on its own as the coverage rule says (a tile reaches 2 cells at most here).
@@ -213,15 +212,7 @@ Verdict checkAgainstShapes(const sgrl::Grid& grid, const Map& map, const to::Til
             }
           }
         }
-      const bool blocked = grid.blocked(column, map.height - 1 - row);
-      verdict.blocked += blocked;
-      if (mustBlock == mayBlock) {
-        ++verdict.checked;
-        verdict.mismatches += blocked != mustBlock;
-        if (blocked != mustBlock) ADD_FAILURE() << "tile (" << column << ", " << row << ") blocked " << blocked;
-      } else {
-        ++verdict.skipped;
-      }
+      verdict.record(grid.blocked(column, map.height - 1 - row), mustBlock, mayBlock, column, row);
     }
   return verdict;
 }
