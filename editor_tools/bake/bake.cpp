@@ -147,11 +147,13 @@ Result<BakeOutput> bakeLevel(const BakeOptions& options, const BakeProgress& pro
     grid.setOrigin({0.0, 0.0});
   }
   output.sourceFormat = imported->format;
-  const AgentDefaults agent = agentDefaults(options.agentSizing, imported->format, tileSize);
+  const AgentDefaults agent =
+      agentDefaults(options.agentSizing, imported->format, imported->declaredAgentSize, tileSize);
   const double robotRadius = options.robotRadius.value_or(agent.robotRadius);
   const double safetyDistance = options.safetyDistance.value_or(agent.safetyDistance);
   output.robotRadiusFrom = options.robotRadius ? "given" : agentSizingName(agent.rule);
   output.safetyDistanceFrom = options.safetyDistance ? "given" : agentSizingName(agent.rule);
+  output.agentSizeReason = agent.reason;
 
   input.grid = std::move(grid);
   input.alert = {robotRadius, safetyDistance, options.clearance};

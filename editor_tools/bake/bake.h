@@ -66,6 +66,9 @@ struct BakeOutput {
   std::string sourceFormat;  ///< importer name
   /// Where the radius and safety came from: "given", "tile" or "paper" (for each: given, or that default).
   std::string robotRadiusFrom, safetyDistanceFrom;
+  /// Which rule chose the default agent (AgentDefaults::reason): "--agent-size", "map property
+  /// sgrl_agent_size", "tilemap" or "map kind".
+  std::string agentSizeReason;
 };
 
 /// Called as each stage begins, with its name.

@@ -158,6 +158,7 @@ int run(BakeCommandOptions& options) {
     report["alert"] = {{"robot_radius", asset.alert().robotRadius},
                        {"safety_distance", asset.alert().safetyDistance},
                        {"agent_size", options.agent},
+                       {"agent_size_reason", baked->agentSizeReason},
                        {"robot_radius_from", baked->robotRadiusFrom},
                        {"safety_distance_from", baked->safetyDistanceFrom},
                        {"clearance", clearanceRuleName(asset.alert().clearance)},
@@ -177,10 +178,11 @@ int run(BakeCommandOptions& options) {
               bake.mapPath.c_str(), baked->sourceFormat.c_str());
   std::printf("grid:      %d x %d cells, cell size %g, origin (%g, %g)\n", grid.width(), grid.height(), grid.cellSize(),
               grid.origin().x, grid.origin().y);
-  std::printf("alert:     radius %g (%s) + safety %g (%s)%s, %zu alert cells\n", asset.alert().robotRadius,
-              baked->robotRadiusFrom.c_str(), asset.alert().safetyDistance, baked->safetyDistanceFrom.c_str(),
+  std::printf("alert:     radius %g (%s) + safety %g (%s)%s, %zu alert cells; default agent by %s\n",
+              asset.alert().robotRadius, baked->robotRadiusFrom.c_str(), asset.alert().safetyDistance,
+              baked->safetyDistanceFrom.c_str(),
               asset.alert().clearance == ClearanceRule::CellFaces ? " (to cell faces)" : "",
-              alertCellCount(asset.distanceMap(), asset.alert()));
+              alertCellCount(asset.distanceMap(), asset.alert()), baked->agentSizeReason.c_str());
   std::printf("graph:     %s, %zu subgoals, %zu edges\n", asset.graphDescription().c_str(), asset.subgoalCount(),
               asset.edgeCount());
   std::printf("sections: ");

@@ -117,7 +117,8 @@ Result<MapSource> loadMapSource(const MapSourceOptions& options) {
     return Error{"map file '" + options.path + "' has no cells"};
   // The tile is a source cell: the grid's cells are `downsample` tiles wide.
   const double tileSize = imported->grid.cellSize() / options.downsample;
-  const tools::AgentDefaults defaults = tools::agentDefaults(*agent, imported->format, tileSize);
+  const tools::AgentDefaults defaults =
+      tools::agentDefaults(*agent, imported->format, imported->declaredAgentSize, tileSize);
   const bool radiusGiven = options.robotRadiusOption != nullptr && options.robotRadiusOption->count() > 0;
   const bool safetyGiven = options.safetyOption != nullptr && options.safetyOption->count() > 0;
   MapSource source{std::move(*imported),

@@ -2,12 +2,25 @@
 
 namespace sgrl::tools {
 
-bool isTileSizedByDefault(const std::string& format) { return format == "ldtk"; }
+bool isTileSizedByDefault(const std::string& format) {
+  return format == "ldtk" || format == "tiled-json" || format == "tiled-tmx";
+}
 
-AgentDefaults agentDefaults(AgentSizing sizing, const std::string& format, double tileSize) {
-  const bool tile = sizing == AgentSizing::Tile || (sizing == AgentSizing::ByMapKind && isTileSizedByDefault(format));
-  if (!tile) return {};
-  return {kTileRadiusShare * tileSize, kTileSafetyShare * tileSize, AgentSizing::Tile};
+AgentDefaults agentDefaults(AgentSizing sizing, const std::string& format, std::optional<AgentSizing> declared,
+                            double tileSize) {
+  std::string reason = "--agent-size";
+  if (sizing == AgentSizing::ByMapKind) {
+    if (declared && *declared != AgentSizing::ByMapKind) {
+      sizing = *declared;
+      reason = std::string("map property ") + kAgentSizeProperty;
+    } else {
+      const bool tilemap = isTileSizedByDefault(format);
+      sizing = tilemap ? AgentSizing::Tile : AgentSizing::Paper;
+      reason = tilemap ? "tilemap" : "map kind";
+    }
+  }
+  if (sizing == AgentSizing::Paper) return {kPaperRobotRadius, kPaperSafetyDistance, AgentSizing::Paper, reason};
+  return {kTileRadiusShare * tileSize, kTileSafetyShare * tileSize, AgentSizing::Tile, reason};
 }
 
 const char* agentSizingName(AgentSizing sizing) {

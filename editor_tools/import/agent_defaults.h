@@ -10,7 +10,7 @@
 namespace sgrl::tools {
 
 enum class AgentSizing {
-  ByMapKind,  ///< Tile for tilemaps (isTileSizedByDefault), Paper for the others
+  ByMapKind,  ///< what the map declares (kAgentSizeProperty), else Tile for tilemaps (isTileSizedByDefault), else Paper
   Tile,       ///< radius kTileRadiusShare, safety kTileSafetyShare of a tile
   Paper,      ///< the paper's robot: kPaperRobotRadius and kPaperSafetyDistance world units
 };
@@ -20,22 +20,29 @@ inline constexpr double kPaperSafetyDistance = 0.9;    ///< world units
 inline constexpr double kTileRadiusShare = 1.0 / 3.0;  ///< of a tile: an NPC about a third of a tile wide
 inline constexpr double kTileSafetyShare = 0.1;        ///< of a tile
 
+/// A Tiled map's own custom property (string "tile" or "paper") that chooses the default agent, as
+/// --agent-size would: a map drawn at the paper's scale (the bundled office) declares "paper".
+inline constexpr const char* kAgentSizeProperty = "sgrl_agent_size";
+
 /// The size chosen, and which rule chose it.
 struct AgentDefaults {
   double robotRadius = kPaperRobotRadius;
   double safetyDistance = kPaperSafetyDistance;
   AgentSizing rule = AgentSizing::Paper;  ///< Tile or Paper (never ByMapKind)
+  /// Why, for reports: "--agent-size", "map property sgrl_agent_size", "tilemap" or "map kind".
+  std::string reason = "map kind";
 };
 
-/// True for the importer formats whose levels get the tile-sized agent under ByMapKind:
-/// "ldtk". Tiled maps keep the paper's agent by default, because the bundled office (a
-/// Tiled map, the paper's own course) and every result baked from it rely on it; give
-/// --agent-size tile for a game's Tiled map.
+/// True for the importer formats whose levels get the tile-sized agent under ByMapKind when the
+/// map declares nothing: the tilemaps ("tiled-json", "tiled-tmx", "ldtk"). MovingAI maps (in
+/// cells, the paper's scale), ROS maps (metres) and images keep the paper's agent.
 bool isTileSizedByDefault(const std::string& format);
 
 /// The defaults for a map of importer `format` whose tile (source cell) is `tileSize` world
-/// units of the level (> 0).
-AgentDefaults agentDefaults(AgentSizing sizing, const std::string& format, double tileSize);
+/// units of the level (> 0); `declared` is what the map asks for (ImportedMap::declaredAgentSize),
+/// which ByMapKind follows first.
+AgentDefaults agentDefaults(AgentSizing sizing, const std::string& format, std::optional<AgentSizing> declared,
+                            double tileSize);
 
 /// "auto", "tile", "paper".
 const char* agentSizingName(AgentSizing sizing);

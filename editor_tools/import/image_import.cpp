@@ -108,7 +108,7 @@ Result<ImportedMap> importImageMap(const std::string& path, double threshold) {
   if (!bytes) return bytes.error();
   auto image = decodeImage(*bytes, path);
   if (!image) return image.error();
-  return ImportedMap{imageToGrid(*image, threshold), path, "image"};
+  return ImportedMap{imageToGrid(*image, threshold), path, "image", std::nullopt};
 }
 
 }  // namespace sgrl::tools

@@ -30,17 +30,13 @@ Result<ImportedMap> importByExtension(const std::string& path, const ImportOptio
 Result<ImportedMap> importTiledJson(const std::string& path, const ImportOptions& options) {
   auto text = detail::readWholeFile(path);
   if (!text) return text.error();
-  auto grid = parseTiledJson(*text, path, options);
-  if (!grid) return grid.error();
-  return ImportedMap{std::move(*grid), path, "tiled-json"};
+  return parseTiledJsonMap(*text, path, options);
 }
 
 Result<ImportedMap> importTiledTmx(const std::string& path, const ImportOptions& options) {
   auto text = detail::readWholeFile(path);
   if (!text) return text.error();
-  auto grid = parseTiledTmx(*text, path, options);
-  if (!grid) return grid.error();
-  return ImportedMap{std::move(*grid), path, "tiled-tmx"};
+  return parseTiledTmxMap(*text, path, options);
 }
 
 Result<ImportedMap> importMap(const std::string& path, const ImportOptions& options) {

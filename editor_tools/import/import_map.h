@@ -4,9 +4,11 @@
 // Every importer returns an Error (never throws, never crashes) whose message names
 // the file, the line or field at fault, and what was expected.
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "import/agent_defaults.h"
 #include "sgrl/grid.h"
 #include "sgrl/grid_downsample.h"
 #include "sgrl/result.h"
@@ -48,6 +50,9 @@ struct ImportedMap {
   Grid grid;  ///< row 0 at the bottom (rows flipped from top-down formats)
   std::string sourcePath;
   std::string format;  ///< "movingai", "image", "ros", "tiled-json", "tiled-tmx", "ldtk"
+  /// The agent size the map itself asks for (Tiled: the map property kAgentSizeProperty), which
+  /// AgentSizing::ByMapKind follows before the rule by format; nullopt when the map says nothing.
+  std::optional<AgentSizing> declaredAgentSize;
 };
 
 /// Picks the importer from the extension (case-insensitive): .map, .png/.pgm/.bmp,

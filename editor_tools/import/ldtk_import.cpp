@@ -391,7 +391,7 @@ Result<ImportedMap> importLdtk(const std::string& path, const ImportOptions& opt
   if (!text) return text.error();
   auto grid = parseLdtk(*text, path, options);
   if (!grid) return grid.error();
-  return ImportedMap{std::move(*grid), path, "ldtk"};
+  return ImportedMap{std::move(*grid), path, "ldtk", std::nullopt};
 }
 
 }  // namespace sgrl::tools

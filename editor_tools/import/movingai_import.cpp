@@ -126,7 +126,7 @@ Result<ImportedMap> importMovingAiMap(const std::string& path) {
   if (!text) return text.error();
   auto grid = parseMovingAiMap(*text, path);
   if (!grid) return grid.error();
-  return ImportedMap{std::move(*grid), path, "movingai"};
+  return ImportedMap{std::move(*grid), path, "movingai", std::nullopt};
 }
 
 }  // namespace sgrl::tools

@@ -134,7 +134,7 @@ Result<ImportedMap> importRosMap(const std::string& yamlPath) {
                        "cannot read image '" + info->imagePath + "' (" + bytes.message() + ")");
   auto image = decodeImage(*bytes, info->imagePath);
   if (!image) return image.error();
-  return ImportedMap{rosImageToGrid(*image, *info), yamlPath, "ros"};
+  return ImportedMap{rosImageToGrid(*image, *info), yamlPath, "ros", std::nullopt};
 }
 
 }  // namespace sgrl::tools

@@ -68,6 +68,20 @@ bool tiledTruthy(std::string_view text) {
   return lower == "true" || lower == "1";
 }
 
+Result<std::optional<AgentSizing>> declaredAgentSize(const std::vector<std::pair<std::string, std::string>>& properties,
+                                                     const std::string& source) {
+  for (const auto& [name, value] : properties) {
+    if (name != kAgentSizeProperty) continue;
+    const std::optional<AgentSizing> sizing = parseAgentSizing(std::string(trim(value)));
+    if (!sizing || *sizing == AgentSizing::ByMapKind)
+      return importError(source, std::string("map property '") + kAgentSizeProperty + "'",
+                         quoted(value) + " is not an agent size; expected 'tile' (an NPC sized for the tiles) or " +
+                             "'paper' (the paper's robot, radius 0.3 + safety 0.9), or remove the property");
+    return std::optional<AgentSizing>{*sizing};
+  }
+  return std::optional<AgentSizing>{};
+}
+
 namespace {
 
 struct Bounds {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -132,5 +133,10 @@ Result<Grid> buildTiledGrid(TiledMapData map, const ImportOptions& options, cons
 
 /// True for property values that mean "true": bool true, or the text "true"/"1".
 bool tiledTruthy(std::string_view text);
+
+/// The agent size a map's custom properties (name, text) declare with kAgentSizeProperty ("tile" or
+/// "paper"); nullopt when absent, an error naming the file and the property for any other value.
+Result<std::optional<AgentSizing>> declaredAgentSize(const std::vector<std::pair<std::string, std::string>>& properties,
+                                                     const std::string& source);
 
 }  // namespace sgrl::tools::detail

@@ -34,6 +34,10 @@ namespace sgrl::tools {
 Result<Grid> parseTiledJson(std::string_view text, const std::string& path, const ImportOptions& options);
 /// Parses a Tiled TMX map held in memory (same conventions as parseTiledJson).
 Result<Grid> parseTiledTmx(std::string_view text, const std::string& path, const ImportOptions& options);
+/// parseTiledJson / parseTiledTmx with the map's format and its declared agent size (the map property
+/// kAgentSizeProperty, "tile" or "paper"; any other value is an error).
+Result<ImportedMap> parseTiledJsonMap(std::string_view text, const std::string& path, const ImportOptions& options);
+Result<ImportedMap> parseTiledTmxMap(std::string_view text, const std::string& path, const ImportOptions& options);
 
 Result<ImportedMap> importTiledJson(const std::string& path, const ImportOptions& options);
 Result<ImportedMap> importTiledTmx(const std::string& path, const ImportOptions& options);

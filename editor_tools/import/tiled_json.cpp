@@ -368,7 +368,7 @@ Status readLayers(const json& owner, bool inheritedProperty, double offsetX, dou
   return Status::success();
 }
 
-Result<Grid> parseJsonMap(std::string_view text, const std::string& path, const ImportOptions& options) {
+Result<ImportedMap> parseJsonMap(std::string_view text, const std::string& path, const ImportOptions& options) {
   auto parsed = detail::parseJson(text, path);
   if (!parsed) return parsed.error();
   const json& root = *parsed;
@@ -405,17 +405,27 @@ Result<Grid> parseJsonMap(std::string_view text, const std::string& path, const 
     }
   if (Status ok = readLayers(root, false, 0.0, 0.0, map, path, "", options.tiledCollisionProperty, 0); !ok)
     return ok.error();
-  return detail::buildTiledGrid(std::move(map), options, path);
+  auto declared = detail::declaredAgentSize(readProperties(root), path);
+  if (!declared) return declared.error();
+  auto grid = detail::buildTiledGrid(std::move(map), options, path);
+  if (!grid) return grid.error();
+  return ImportedMap{std::move(*grid), path, "tiled-json", *declared};
 }
 
 }  // namespace
 
-Result<Grid> parseTiledJson(std::string_view text, const std::string& path, const ImportOptions& options) {
+Result<ImportedMap> parseTiledJsonMap(std::string_view text, const std::string& path, const ImportOptions& options) {
   try {
     return parseJsonMap(text, path, options);
   } catch (const std::exception& error) {  // a structure this parser did not foresee
     return importError(path, "JSON", std::string("unexpected structure (") + error.what() + ")");
   }
+}
+
+Result<Grid> parseTiledJson(std::string_view text, const std::string& path, const ImportOptions& options) {
+  auto map = parseTiledJsonMap(text, path, options);
+  if (!map) return map.error();
+  return std::move(map->grid);
 }
 
 namespace detail {

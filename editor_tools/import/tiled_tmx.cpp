@@ -330,7 +330,7 @@ Status parseXml(tinyxml2::XMLDocument& document, std::string_view text, const st
 
 }  // namespace
 
-Result<Grid> parseTiledTmx(std::string_view text, const std::string& path, const ImportOptions& options) {
+Result<ImportedMap> parseTiledTmxMap(std::string_view text, const std::string& path, const ImportOptions& options) {
   tinyxml2::XMLDocument document;
   if (Status ok = parseXml(document, text, path); !ok) return ok.error();
   const XMLElement* root = document.RootElement();
@@ -366,7 +366,17 @@ Result<Grid> parseTiledTmx(std::string_view text, const std::string& path, const
   }
   if (Status ok = readLayers(*root, false, 0.0, 0.0, map, path, options.tiledCollisionProperty, 0); !ok)
     return ok.error();
-  return detail::buildTiledGrid(std::move(map), options, path);
+  auto declared = detail::declaredAgentSize(readProperties(*root), path);
+  if (!declared) return declared.error();
+  auto grid = detail::buildTiledGrid(std::move(map), options, path);
+  if (!grid) return grid.error();
+  return ImportedMap{std::move(*grid), path, "tiled-tmx", *declared};
+}
+
+Result<Grid> parseTiledTmx(std::string_view text, const std::string& path, const ImportOptions& options) {
+  auto map = parseTiledTmxMap(text, path, options);
+  if (!map) return map.error();
+  return std::move(map->grid);
 }
 
 namespace detail {

@@ -134,6 +134,8 @@ def write_json(path):
         "type": "map", "version": "1.10", "tiledversion": "1.10.2", "orientation": "orthogonal",
         "renderorder": "right-down", "width": SIZE, "height": SIZE, "tilewidth": 16, "tileheight": 16,
         "infinite": False, "nextlayerid": 3, "nextobjectid": 1,
+        # The office is the paper's course: it is baked with the paper's robot, not an NPC sized for tiles.
+        "properties": [{"name": "sgrl_agent_size", "type": "string", "value": "paper"}],
         "tilesets": [{"firstgid": 1, "name": "office", "tilewidth": 16, "tileheight": 16, "tilecount": 4,
                       "columns": 4, "margin": 0, "spacing": 0, "tiles": tileset_tiles()}],
         "layers": [
@@ -156,6 +158,9 @@ def write_tmx(path):
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              f'<map version="1.10" tiledversion="1.10.2" orientation="orthogonal" renderorder="right-down" '
              f'width="{SIZE}" height="{SIZE}" tilewidth="16" tileheight="16" infinite="0" nextlayerid="3" nextobjectid="1">',
+             ' <properties>',
+             '  <property name="sgrl_agent_size" value="paper"/>',
+             ' </properties>',
              ' <tileset firstgid="1" name="office" tilewidth="16" tileheight="16" tilecount="4" columns="4">']
     for tile in tileset_tiles():
         value = "true" if tile["properties"][0]["value"] else "false"

@@ -1,7 +1,8 @@
-# The default agent by kind of map (import/agent_defaults.h): an LDtk level gets an agent
-# sized for tiles (radius 1/3, safety 1/10 of a tile), so its one-cell doors stay open; the
-# paper's agent (0.3 + 0.9) closes them; other maps (the Tiled office, MovingAI) keep the
-# paper's agent; given values win; bake --json and inspect say which applied. Truth: the
+# The default agent by kind of map (import/agent_defaults.h): a tilemap (LDtk, Tiled) gets an
+# agent sized for tiles (radius 1/3, safety 1/10 of a tile), so its one-cell doors stay open; the
+# paper's agent (0.3 + 0.9) closes them; a Tiled map whose property sgrl_agent_size says "paper"
+# (the office) and other kinds of map (MovingAI) keep the paper's agent; given values win; bake
+# --json and inspect say which applied and why. Truth: the
 # doors of tests/data/ldtk/dungeon.ldtk (make_dungeon.py): the left room of Entrance
 # reaches the right rooms only through the one-cell doors in column 10 and row 7.
 # Run by ctest with -DSGRL=<sgrl> -DSOURCE_DIR=<repo> -DMAPS_DIR=<shared maps> -DWORK_DIR=<scratch>.
@@ -48,9 +49,46 @@ bake_agent(half 1/6 tile 0.05 tile "${PROJECT_FILE}" --ldtk-level Cellar --downs
            --units cells)
 # Other kinds keep the paper's agent unless asked: the Tiled office (and so the demo), MovingAI.
 bake_agent(office 0.3 paper 0.9 paper "${SOURCE_DIR}/samples/office/office.tmj")
+bake_agent(office_tmx 0.3 paper 0.9 paper "${SOURCE_DIR}/samples/office/office.tmx")
 bake_agent(movingai 0.3 paper 0.9 paper "${SOURCE_DIR}/tests/data/movingai/rmtst01.map")
-bake_agent(shooter 1/3 tile 0.1 tile "${SOURCE_DIR}/tests/data/tiled/shooter.tmj" --agent-size tile
-           --collision-layer Obstacles --collision-objects wall)
+bake_agent(shooter 1/3 tile 0.1 tile "${SOURCE_DIR}/tests/data/tiled/shooter.tmj" --collision-layer Obstacles
+           --collision-objects wall)
+bake_agent(shooter_tmx 1/3 tile 0.1 tile "${SOURCE_DIR}/tests/data/tiled/shooter.tmx" --collision-layer Obstacles
+           --collision-objects wall)
+bake_agent(forest 1/3 tile 0.1 tile "${SOURCE_DIR}/tests/data/tiled/forest.tmj")
+# --agent-size wins over the map's property, both ways.
+bake_agent(office_tile 1/3 tile 0.1 tile "${SOURCE_DIR}/samples/office/office.tmj" --agent-size tile)
+bake_agent(forest_paper 0.3 paper 0.9 paper "${SOURCE_DIR}/tests/data/tiled/forest.tmj" --agent-size paper)
+
+# The reason is reported: the office by its property, a Tiled map by being a tilemap, MovingAI by its kind.
+function(expect_reason file reason)
+  expect_success(bake "${file}" -o "${WORK_DIR}/reason.nav" --quiet --json ${ARGN})
+  string(JSON got GET "${last_out}" alert agent_size_reason)
+  if(NOT got STREQUAL reason)
+    message(FATAL_ERROR "${file}: agent_size_reason '${got}', expected '${reason}'")
+  endif()
+endfunction()
+expect_reason("${SOURCE_DIR}/samples/office/office.tmx" "map property sgrl_agent_size")
+expect_reason("${SOURCE_DIR}/tests/data/tiled/forest.tmj" "tilemap")
+expect_reason("${SOURCE_DIR}/tests/data/movingai/rmtst01.map" "map kind")
+expect_reason("${SOURCE_DIR}/tests/data/tiled/forest.tmj" "--agent-size" --agent-size paper)
+
+# A Tiled map declaring its size: the property is read from .tmj and .tmx, a bad value names it.
+file(READ "${SOURCE_DIR}/samples/office/office.tmj" office_json)
+string(REPLACE "\"value\": \"paper\"" "\"value\": \"tile\"" tile_json "${office_json}")
+file(WRITE "${WORK_DIR}/office-tile.tmj" "${tile_json}")
+bake_agent(declared_tile 1/3 tile 0.1 tile "${WORK_DIR}/office-tile.tmj")
+string(REPLACE "\"value\": \"paper\"" "\"value\": \"huge\"" bad_json "${office_json}")
+file(WRITE "${WORK_DIR}/office-bad.tmj" "${bad_json}")
+expect_bad_input("office-bad.tmj: map property 'sgrl_agent_size': 'huge' is not an agent size; expected 'tile' (an \
+NPC sized for the tiles) or 'paper'"
+                 bake "${WORK_DIR}/office-bad.tmj" -o "${WORK_DIR}/x.nav" --quiet)
+file(READ "${SOURCE_DIR}/samples/office/office.tmx" office_xml)
+string(REPLACE "name=\"sgrl_agent_size\" value=\"paper\"" "name=\"sgrl_agent_size\" value=\"auto\"" bad_xml
+       "${office_xml}")
+file(WRITE "${WORK_DIR}/office-bad.tmx" "${bad_xml}")
+expect_bad_input("office-bad.tmx: map property 'sgrl_agent_size': 'auto' is not an agent size"
+                 bake "${WORK_DIR}/office-bad.tmx" -o "${WORK_DIR}/x.nav" --quiet)
 
 # inspect says so for the tile-sized level only.
 expect_success(inspect "${WORK_DIR}/tile.nav")
@@ -88,4 +126,5 @@ obstacle is 2.23607 world units); use a smaller radius or safety distance, or fi
                  bake "${PROJECT_FILE}" --ldtk-level Cellar -o "${WORK_DIR}/x.nav" --quiet --robot-radius 3)
 expect_bad_input("(radius paper, safety given; the paper's agent (0.3 + 0.9) closes one-tile doors, --agent-size tile" bake "${PROJECT_FILE}" --ldtk-level Cellar
                  -o "${WORK_DIR}/x.nav" --quiet --agent-size paper --safety 2.5)
-message(STATUS "agent defaults: tile-sized for LDtk (doors open), paper for the office and MovingAI, given wins")
+message(STATUS "agent defaults: tile-sized for LDtk and Tiled (doors open), paper for the office (its property) and \
+MovingAI, given wins")
