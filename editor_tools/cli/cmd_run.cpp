@@ -531,7 +531,7 @@ const CommandRegistration registration{
       sub.add_option("--agent", options->agentStyle,
                      "paper: the paper's agent (AgentDef{}); tight: the options for corridors and doors a few "
                      "agent widths across (tightSpacesAgentDef(): --look-ahead with margin 0, --straighten, "
-                     "--hand-over blocked-way, --subgoal-tolerance 0.5; options given explicitly win)")
+                     "--hold-course, --hand-over blocked-way, --subgoal-tolerance 0.5; options given explicitly win)")
           ->capture_default_str();
       sub.add_option(
           "--hand-over", options->handOver,
@@ -549,6 +549,10 @@ const CommandRegistration registration{
       sub.add_flag("--straighten", options->agent.straightenPlan,
                    "Drop the subgoals the agent can skip by going straight over free cells of the planning grid "
                    "(AgentDef::straightenPlan; off: every corner of the SSG path, as in the paper)");
+      sub.add_flag("--hold-course", options->agent.holdCourse,
+                   "Drive straight on instead of the SA policy's turn when the straight course already passes the "
+                   "current subgoal within its tolerance over free cells of the planning grid (AgentDef::holdCourse; "
+                   "off: the policy chooses every action, as in the paper)");
       options->lookAheadMarginOption =
           sub.add_option("--look-ahead-margin", options->agent.lookAheadMargin,
                          "World units of clearance --look-ahead keeps (AgentDef::lookAheadMargin)")

@@ -41,6 +41,7 @@ AgentDef agentDef(const AgentOptions& options, Vec2 from) {
   def.arbitration.subgoalTolerance = options.subgoalTolerance;
   def.lookAhead = options.lookAhead;
   def.straightenPlan = options.straightenPlan;
+  def.holdCourse = options.holdCourse;
   def.lookAheadMargin = options.lookAheadMargin;
   return def;
 }
@@ -60,6 +61,7 @@ AgentOptions withTightSpaces(AgentOptions base) {
   base.lookAhead = tight.lookAhead;
   base.lookAheadMargin = tight.lookAheadMargin;
   base.straightenPlan = tight.straightenPlan;
+  base.holdCourse = tight.holdCourse;
   base.handOver = tight.arbitration.handOver;
   base.subgoalTolerance = tight.arbitration.subgoalTolerance;
   return base;

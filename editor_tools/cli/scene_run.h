@@ -46,11 +46,12 @@ struct AgentOptions {
   double subgoalTolerance = ArbitrationSettings{}.subgoalTolerance;  ///< ArbitrationSettings::subgoalTolerance
   bool lookAhead = AgentDef{}.lookAhead;                             ///< AgentDef::lookAhead
   bool straightenPlan = AgentDef{}.straightenPlan;                   ///< AgentDef::straightenPlan
+  bool holdCourse = AgentDef{}.holdCourse;                           ///< AgentDef::holdCourse
   double lookAheadMargin = AgentDef{}.lookAheadMargin;               ///< AgentDef::lookAheadMargin
 };
 
-/// base with the options of tightSpacesAgentDef() (look-ahead, straightened plans, the
-/// blocked-way hand-over, subgoal tolerance): `sgrl run --agent tight` and the evaluation
+/// base with the options of tightSpacesAgentDef() (look-ahead, straightened plans, held
+/// courses, the blocked-way hand-over, subgoal tolerance): `sgrl run --agent tight` and the evaluation
 /// routes of `sgrl bake --train-policies` drive with it.
 AgentOptions withTightSpaces(AgentOptions base);
 

@@ -54,6 +54,7 @@ sgrl_status toAgentDef(const sgrl_agent_def& in, sgrl::AgentDef& out) {
   out.replanWhenStuck = in.replan_when_stuck != 0;
   out.straightenPlan = in.straighten_plan != 0;
   out.lookAhead = in.look_ahead != 0;
+  out.holdCourse = in.hold_course != 0;
   if (in.hand_over != SGRL_HAND_OVER_NEAREST_READING && in.hand_over != SGRL_HAND_OVER_BLOCKED_WAY)
     return fail(SGRL_ERROR_INVALID_ARGUMENT, "sgrl_agent_add: hand_over is " + std::to_string(in.hand_over) +
                                                  "; use SGRL_HAND_OVER_NEAREST_READING or SGRL_HAND_OVER_BLOCKED_WAY");
@@ -112,6 +113,7 @@ sgrl_status fillDef(const char* call, const sgrl::AgentDef& from, sgrl_agent_def
     def->replan_when_stuck = from.replanWhenStuck ? 1 : 0;
     def->straighten_plan = from.straightenPlan ? 1 : 0;
     def->look_ahead = from.lookAhead ? 1 : 0;
+    def->hold_course = from.holdCourse ? 1 : 0;
     def->hand_over = static_cast<std::int32_t>(from.arbitration.handOver);
     def->stamp = SGRL_DEF_STAMP;
     return SGRL_OK;

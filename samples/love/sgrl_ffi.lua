@@ -21,7 +21,7 @@ typedef struct sgrl_agent_def {
   double x, y, theta, radius, wheel_radius, track_width, decision_interval, safe_distance, release_margin,
       subgoal_tolerance, final_goal_tolerance, stuck_seconds, stuck_radius, lane_offset, look_ahead_margin;
   uint64_t user_data;
-  int32_t use_obstacle_avoidance, replan_when_stuck, straighten_plan, look_ahead, hand_over;
+  int32_t use_obstacle_avoidance, replan_when_stuck, straighten_plan, look_ahead, hand_over, hold_course;
   uint32_t stamp;
 } sgrl_agent_def;
 

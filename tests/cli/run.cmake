@@ -96,7 +96,7 @@ expect_bad_input("--look-ahead-margin is not valid" run "${NAV}" --from 3.5,3.5 
 expect_success(run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --json --agent tight)
 string(JSON tight_sha GET "${last_out}" trajectory_sha256)
 string(JSON tight_collisions GET "${last_out}" collisions)
-expect_success(run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --json --look-ahead --look-ahead-margin 0 --straighten
+expect_success(run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --json --look-ahead --look-ahead-margin 0 --straighten --hold-course
   --hand-over blocked-way --subgoal-tolerance 0.5)
 string(JSON spelled_sha GET "${last_out}" trajectory_sha256)
 expect_success(run "${NAV}" --from 3.5,3.5 --to 46.5,46.5 --json --agent tight --subgoal-tolerance 1.5)

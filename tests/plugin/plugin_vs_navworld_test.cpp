@@ -205,6 +205,7 @@ void expectFilledFrom(const sgrl_agent_def& c, const AgentDef& from) {
   EXPECT_EQ(c.look_ahead_margin, from.lookAheadMargin);
   EXPECT_EQ(c.look_ahead != 0, from.lookAhead);
   EXPECT_EQ(c.straighten_plan != 0, from.straightenPlan);
+  EXPECT_EQ(c.hold_course != 0, from.holdCourse);
   EXPECT_EQ(c.use_obstacle_avoidance != 0, from.useObstacleAvoidance);
   EXPECT_EQ(c.replan_when_stuck != 0, from.replanWhenStuck);
   EXPECT_EQ(c.user_data, from.userData);

@@ -190,6 +190,7 @@ typedef struct sgrl_agent_def {
   int32_t straighten_plan;        /* non-zero: drop subgoals a straight free leg can skip; default 0 */
   int32_t look_ahead;             /* non-zero: check each action's whole move before taking it; default 0 */
   int32_t hand_over;              /* SGRL_HAND_OVER_*: when OA may act (NEAREST_READING) */
+  int32_t hold_course;            /* non-zero: the course rule adjusts SA's turns (AgentDef::holdCourse); default 0 */
   uint32_t stamp;                 /* SGRL_DEF_STAMP, set by the sgrl_agent_def_* fills: do not set it by hand */
 } sgrl_agent_def;
 

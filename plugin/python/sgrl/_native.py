@@ -45,7 +45,8 @@ class AgentDef(ctypes.Structure):
         "x", "y", "theta", "radius", "wheel_radius", "track_width", "decision_interval", "safe_distance",
         "release_margin", "subgoal_tolerance", "final_goal_tolerance", "stuck_seconds", "stuck_radius",
         "lane_offset", "look_ahead_margin")] + [("user_data", c_uint64)] + [(name, c_int32) for name in (
-            "use_obstacle_avoidance", "replan_when_stuck", "straighten_plan", "look_ahead", "hand_over")] + [
+            "use_obstacle_avoidance", "replan_when_stuck", "straighten_plan", "look_ahead", "hand_over",
+            "hold_course")] + [
                 ("stamp", c_uint32)]
 
 

@@ -186,7 +186,20 @@ struct AgentDef {
   /// put a corner every few cells, the plan then has a few long legs instead of many
   /// jogs, each of which makes the agent turn (docs/real-scale.md). The free cells keep
   /// the agent's clearance, so the straight legs keep it too; the path is no longer.
+  /// While driving, before each decision, the agent also passes its current subgoal when
+  /// a later one is in straight sight from where it is over free cells (a SubgoalReached
+  /// event each), so it aims at the farthest subgoal it can drive straight to.
   bool straightenPlan = false;
+  /// False (the default): the SA policy chooses every action, as in the paper. True: the
+  /// course rule adjusts SA's choice (never OA's). A turn becomes Forward when driving
+  /// straight on already passes the current subgoal within 0.9 of its tolerance
+  /// (intermediate or final) over free cells of the planning grid; a Forward right after
+  /// an SA turn stays that turn while the straight course misses by more and one more
+  /// decision of the turn brings it nearer the subgoal. The policy corrects its heading in
+  /// arcs of a quarter radian: without the rule it stops turning short of the course and
+  /// corrects again later, and corrects a course that would already pass, two action
+  /// changes each time (docs/real-scale.md).
+  bool holdCourse = false;
   /// False (the default): the paper's agent, which meets a wall only when a move would
   /// overlap it (a BlockedMove). True: before each decision's action is taken, its whole
   /// move over the coming decision interval is checked against the scene with the disk
@@ -209,7 +222,7 @@ struct AgentDef {
 /// The agent options for levels whose corridors and doors are a few agent widths across:
 /// a robot of 0.3 m in a building baked in metres, an NPC of a third of a tile in a
 /// tilemap (docs/real-scale.md has the measurements). AgentDef{} with lookAhead on (margin
-/// 0), straightenPlan on, HandOverRule::BlockedWay and subgoalTolerance 0.5. AgentDef{}
+/// 0), straightenPlan and holdCourse on, HandOverRule::BlockedWay and subgoalTolerance 0.5. AgentDef{}
 /// itself stays the paper's agent, which needs corridors many of its widths across.
 /// `sgrl run --agent tight` drives with these.
 AgentDef tightSpacesAgentDef();

@@ -273,6 +273,7 @@ AgentDef tightSpacesAgentDef() {
   def.straightenPlan = true;
   def.arbitration.handOver = HandOverRule::BlockedWay;
   def.arbitration.subgoalTolerance = 0.5;
+  def.holdCourse = true;
   return def;
 }
 
@@ -429,6 +430,18 @@ void straightenPlan(const Grid& planning, AgentSlot& agent) {
     next = farthest + 1;
   }
   subgoals.resize(kept);
+}
+
+/// AgentDef::straightenPlan while driving, before a decision: passes the current subgoal
+/// while a later one is in straight sight from the agent's pose over free cells of the
+/// planning grid (SubgoalReached events), so the agent aims at the farthest it can go to.
+void skipSubgoalsInSight(const NavWorldState& w, AgentSlot& agent, AgentId id, std::vector<NavEvent>& events) {
+  const Grid& planning = currentPlanningGrid(w);
+  while (agent.subgoalIndex + 1 < agent.subgoals.size() &&
+         detail::segmentClear(planning, {agent.pose.x, agent.pose.y}, agent.subgoals[agent.subgoalIndex + 1])) {
+    events.push_back(eventOf(NavEventKind::SubgoalReached, agent, id));
+    ++agent.subgoalIndex;
+  }
 }
 
 /// Plans agent from its pose to goal; fills its subgoals and status. Its events (no path,
@@ -723,6 +736,48 @@ int stepsToNextDecision(const NavWorldState& w, const AgentSlot& agent, std::siz
   return static_cast<int>(wait == 0 ? n : wait);
 }
 
+/// How far the straight course from `from` passes the agent's current subgoal, and the
+/// point of closest approach; nullopt when the subgoal is not ahead.
+struct CoursePass {
+  double miss = 0.0;
+  Vec2 closest{};
+};
+std::optional<CoursePass> coursePass(const AgentSlot& agent, const RobotPose& from) {
+  const Vec2 subgoal = agent.subgoals[agent.subgoalIndex];
+  const double cosTheta = portableCos(from.theta);
+  const double sinTheta = portableSin(from.theta);
+  const double dx = subgoal.x - from.x;
+  const double dy = subgoal.y - from.y;
+  const double ahead = dx * cosTheta + dy * sinTheta;
+  if (ahead <= 0.0) return std::nullopt;
+  return CoursePass{std::abs(dy * cosTheta - dx * sinTheta), {from.x + ahead * cosTheta, from.y + ahead * sinTheta}};
+}
+
+/// The subgoal's pass tolerance (intermediate or final) times kHoldCourseShare: below the
+/// tolerance itself, since the pose is tested every fixed step, not continuously.
+double holdTolerance(const AgentSlot& agent) {
+  constexpr double kHoldCourseShare = 0.9;
+  const bool isFinal = agent.subgoalIndex + 1 == agent.subgoals.size();
+  return kHoldCourseShare *
+         (isFinal ? agent.def.arbitration.finalGoalTolerance : agent.def.arbitration.subgoalTolerance);
+}
+
+/// AgentDef::holdCourse: the SA policy's action after the course rule. A turn becomes
+/// Forward when the straight course already passes the subgoal within tolerance over free
+/// cells of the planning grid. A Forward right after an SA turn stays that turn while the
+/// course misses and one more decision of the turn brings the course nearer the subgoal.
+Action holdCourse(const NavWorldState& w, const AgentSlot& agent, Action chosen, std::optional<Action> turnBefore) {
+  const std::optional<CoursePass> now = coursePass(agent, agent.pose);
+  const bool onCourse = now && now->miss < holdTolerance(agent) &&
+                        detail::segmentClear(currentPlanningGrid(w), {agent.pose.x, agent.pose.y}, now->closest);
+  if (chosen != Action::Forward) return onCourse ? Action::Forward : chosen;
+  if (onCourse || !turnBefore || *turnBefore == Action::Forward) return chosen;
+  const RobotPose turned =
+      stepPose(agent.pose, *turnBefore, w.def.fixedStepSeconds * agent.stepsPerDecision, agent.def.robot);
+  const std::optional<CoursePass> after = coursePass(agent, turned);
+  return after && (!now || after->miss < now->miss) ? *turnBefore : chosen;
+}
+
 /// The decision of slot index if one is due: reads the scene and writes only this slot
 /// (so that any number of slots may decide at once on different threads).
 void decideIfDue(NavWorldState& w, std::size_t index) {
@@ -730,8 +785,10 @@ void decideIfDue(NavWorldState& w, std::size_t index) {
   if (!agent.alive || agent.status != AgentStatus::Moving || agent.turningInPlace || agent.stepsUntilDecision != 0)
     return;
   const Vec2* subgoal = &agent.subgoals[agent.subgoalIndex];
-  const LocalDecision d = detail::decide(w.scene, agent.parts, agent.pose, subgoal, agent.subgoalIndex,
-                                         {agent.action, agent.mdp, agent.refusedActions}, agent.body);
+  LocalDecision d = detail::decide(w.scene, agent.parts, agent.pose, subgoal, agent.subgoalIndex,
+                                   {agent.action, agent.mdp, agent.refusedActions}, agent.body);
+  if (agent.def.holdCourse && d.mdp == MdpKind::SubgoalApproaching)
+    d.action = holdCourse(w, agent, d.action, agent.mdp == MdpKind::SubgoalApproaching ? agent.action : std::nullopt);
   agent.decisionPending = true;
   agent.actionBeforeDecision = agent.action;
   agent.action = d.action;
@@ -873,6 +930,8 @@ void runFixedStep(NavWorldState& w) {
     agent.refusedActions = 0;
     agent.movedInCall = w.stepCalls;
     passReachedSubgoals(agent, id, w.events);
+    if (agent.def.straightenPlan && agent.status == AgentStatus::Moving && agent.stepsUntilDecision == 0)
+      skipSubgoalsInSight(w, agent, id, w.events);
     checkProgress(w, agent, id);
   }
   ++w.fixedStepsRun;
