@@ -44,14 +44,14 @@ test-sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Debug -DSGRL_SANITIZE=ON -DSGRL_WERROR=$(WERROR) $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS) -LE "bench|sample"
+	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS) -LE "bench|sample|web"
 
 # The second compiler: the whole suite built with clang (warnings as errors), in $(CLANG_DIR).
 test-clang: deps
 	CC=clang CXX=clang++ cmake -S . -B $(CLANG_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSGRL_WERROR=$(WERROR) \
 	  -DCMAKE_EXPORT_COMPILE_COMMANDS=ON $(CMAKE_FLAGS)
 	cmake --build $(CLANG_DIR) -j $(JOBS)
-	ctest --test-dir $(CLANG_DIR) --output-on-failure -j $(JOBS) -LE "bench|embed|sample"
+	ctest --test-dir $(CLANG_DIR) --output-on-failure -j $(JOBS) -LE "bench|embed|sample|web"
 
 # House style (.clang-format): `make format` rewrites the sources, `make format-check` fails on any difference.
 SOURCES = git ls-files '*.c' '*.cpp' '*.h'

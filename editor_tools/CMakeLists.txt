@@ -54,6 +54,24 @@ add_custom_command(OUTPUT "${bundled_policy_header}"
   COMMENT "Embedding the bundled policies")
 target_sources(sgrl_tools_bake PRIVATE "${bundled_policy_header}")
 target_include_directories(sgrl_tools_bake PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+# The live viewer of `sgrl serve` (and the HTML replays of `sgrl run --html`): an HTTP
+# server on cpp-httplib (Debian builds it as a library; its pkg-config flags match that
+# build) and the page of serve/web compiled in.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(Threads REQUIRED)
+sgrl_tool_part(serve LIBS sgrl::runtime nlohmann_json::nlohmann_json PkgConfig::CPP_HTTPLIB Threads::Threads
+  sgrl_tools_render)
+set(viewer_web_header "${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_web_files.h")
+set(viewer_web_files "${CMAKE_CURRENT_SOURCE_DIR}/serve/web/viewer.html" "${CMAKE_CURRENT_SOURCE_DIR}/serve/web/viewer.css"
+  "${CMAKE_CURRENT_SOURCE_DIR}/serve/web/viewer.js")
+add_custom_command(OUTPUT "${viewer_web_header}"
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${viewer_web_header} -DWEB_DIR=${CMAKE_CURRENT_SOURCE_DIR}/serve/web
+    -P "${PROJECT_SOURCE_DIR}/cmake/embed_web.cmake"
+  DEPENDS ${viewer_web_files} "${PROJECT_SOURCE_DIR}/cmake/embed_web.cmake"
+  COMMENT "Embedding the viewer page")
+target_sources(sgrl_tools_serve PRIVATE "${viewer_web_header}")
+target_include_directories(sgrl_tools_serve PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 set(SGRL_TOOL_LIBRARIES ${SGRL_TOOL_LIBRARIES} PARENT_SCOPE)
 
 # The `sgrl` command-line tool: one file per subcommand under cli/.

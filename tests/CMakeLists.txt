@@ -52,6 +52,7 @@ endif()
 
 # The C plugin: tests/plugin/*_test.cpp check it against the C++ NavWorld (test_plugin);
 # tests/plugin/CMakeLists.txt adds the C program, the exports, Python and install tests.
+sgrl_test_folder(serve LIBS sgrl::runtime sgrl_tools_serve sgrl_tools_bake sgrl_tools_train sgrl_tools_import)
 sgrl_test_folder(plugin LIBS sgrl_plugin sgrl::runtime sgrl_tools_bake sgrl_tools_train sgrl_tools_import)
 add_subdirectory(plugin)
 
@@ -95,3 +96,4 @@ foreach(source IN LISTS bench_sources)
 endforeach()
 add_subdirectory(fuzz)
 add_subdirectory(headers)
+add_subdirectory(web)

@@ -3,7 +3,10 @@
 set -euo pipefail
 packages=(cmake make g++ libbox2d-dev libeigen3-dev libstb-dev libgtest-dev libgmock-dev
   libbenchmark-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libzstd-dev libtinyxml2-dev
-  libssl-dev clang clang-format clang-tidy python3 libsdl2-dev pkg-config love xvfb xauth)
+  libssl-dev clang clang-format clang-tidy python3 libsdl2-dev pkg-config love xvfb xauth
+  libcpp-httplib-dev chromium nodejs)
+# The browser tests' npm (Debian's package; a nodejs from elsewhere may bring its own).
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -15,6 +15,7 @@
 #include "map_source.h"
 #include "render/canvas.h"
 #include "render/figure.h"
+#include "render/graph_drawing.h"
 #include "render/layers.h"
 #include "render/png_io.h"
 #include "sgrl/subgoal_graph.h"
@@ -60,27 +61,18 @@ class RenderData {
   Status buildSubgoalGraph() {
     if (graphReady_) return Status::success();
     if (const NavAsset* asset = source_.asset.get()) {
-      if (const SubgoalGraph* simple = asset->simpleGraph()) {
-        collectGraph(*simple);
-      } else {
-        const TwoLevelSubgoalGraph& twoLevel =
-            asset->twoLevelGraph() ? *asset->twoLevelGraph() : asset->hierarchy()->twoLevel();
-        subgoals_ = twoLevel.clearance().subgoals();
-        for (std::uint32_t a = 0; a < twoLevel.subgoalCount(); ++a)
-          for (const std::uint32_t b : twoLevel.neighbours(a))
-            if (a < b) edges_.push_back({twoLevel.subgoal(a), twoLevel.subgoal(b)});
-      }
+      graph_ = tools::graphDrawing(*asset);
     } else {
       Result<SubgoalGraph> graph = SubgoalGraph::build(planning());
       if (!graph) return graph.error();
-      graph_ = std::move(graph).value();
-      collectGraph(*graph_);
+      graph_ = tools::graphDrawing(*graph);
+      simpleGraph_ = std::move(graph).value();
     }
     graphReady_ = true;
     return Status::success();
   }
-  const std::vector<Cell>& subgoals() const { return subgoals_; }
-  const std::vector<tools::CellEdge>& edges() const { return edges_; }
+  const std::vector<Cell>& subgoals() const { return graph_.subgoals; }
+  const std::vector<tools::CellEdge>& edges() const { return graph_.edges; }
   /// --path "X,Y:X,Y" (world coordinates): the refined path's cell centres, found by the
   /// baked graph of a .nav or the Simple Subgoal Graph.
   Status computePath(const std::string& spec) {
@@ -95,7 +87,7 @@ class RenderData {
       source_.asset->findPath(start, goal, workspace, path);
     } else {
       SubgoalQueryWorkspace workspace;
-      graph_->findPath(start, goal, workspace, path);
+      simpleGraph_->findPath(start, goal, workspace, path);
     }
     if (!path.found())
       return Error{"--path '" + spec + "': " + std::string(toString(path.status)) +
@@ -106,17 +98,9 @@ class RenderData {
   const std::vector<Vec2>& pathPoints() const { return path_; }
 
  private:
-  void collectGraph(const SubgoalGraph& graph) {
-    subgoals_ = graph.clearance().subgoals();
-    for (std::uint32_t a = 0; a < graph.subgoalCount(); ++a)
-      for (const std::uint32_t b : graph.neighbours(a))
-        if (a < b) edges_.push_back({graph.subgoal(a), graph.subgoal(b)});
-  }
-
-  std::optional<SubgoalGraph> graph_;
+  std::optional<SubgoalGraph> simpleGraph_;  // built for a map file (a baked level has its own)
   bool graphReady_ = false;
-  std::vector<Cell> subgoals_;
-  std::vector<tools::CellEdge> edges_;
+  tools::GraphDrawing graph_;
   std::vector<Vec2> path_;
   const MapSource& source_;
   std::optional<DistanceMap> distanceMap_;

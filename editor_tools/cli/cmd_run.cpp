@@ -19,6 +19,7 @@
 #include "point_text.h"
 #include "render/atomic_file.h"
 #include "route_pairs.h"
+#include "run_replay.h"
 #include "scene_picture.h"
 #include "scene_run.h"
 #include "sgrl/grid_astar.h"
@@ -46,6 +47,7 @@ struct RunOptions {
   bool json = false;
   std::string trajectoryPath;
   std::string pngPath;
+  std::string htmlPath;           ///< --html: the self-contained replay page
   std::string pngView;            ///< "X0,Y0,X1,Y1", or empty for the whole map
   std::optional<SceneView> view;  ///< pngView as parsed by run()
   int obstacles = 0;
@@ -135,10 +137,20 @@ void appendCsv(std::string& csv, const std::string& prefix, const RouteRun& run,
   }
 }
 
+/// The level's file name, without folders: the replay's title.
+std::string levelTitle(const RunOptions& options) {
+  const std::size_t slash = options.level.find_last_of('/');
+  return slash == std::string::npos ? options.level : options.level.substr(slash + 1);
+}
+
 Status writeOutputs(const RunOptions& options, const NavAsset& asset, const std::vector<const RouteRun*>& routes,
                     const std::string& csv) {
   if (!options.trajectoryPath.empty())
     if (Status written = tools::writeFileAtomically(options.trajectoryPath, csv); !written) return written;
+  if (!options.htmlPath.empty())
+    if (Status written = writeRunReplay(asset, routes, options.agent.replan, options.htmlPath, levelTitle(options));
+        !written)
+      return written;
   if (options.pngPath.empty()) return Status::success();
   return writeScenePng(asset, routes, options.pngPath, options.view);
 }
@@ -323,7 +335,7 @@ int runAgents(const RunOptions& options, const std::shared_ptr<const NavAsset>& 
   spec.minLength = options.minLength;
   spec.seed = options.seed;
   spec.agent = options.agent;
-  spec.keepTrajectories = !options.pngPath.empty() || !options.trajectoryPath.empty();
+  spec.keepTrajectories = !options.pngPath.empty() || !options.trajectoryPath.empty() || !options.htmlPath.empty();
   spec.world.decisionWorkers = options.workers;
   spec.world.staggerDecisions = options.stagger;
   tools::TerminalProgress progress(false);
@@ -587,6 +599,9 @@ const CommandRegistration registration{
       sub.add_option("--png", options->pngPath,
                      "Write the Figure 6/7 picture: map, alert areas, boxes, SSG paths (blue), trajectories (black), "
                      "goals (red rings); every route of --pairs or --agents in one picture");
+      sub.add_option("--html", options->htmlPath,
+                     "Write a self-contained HTML replay of the run (the sgrl serve page with the frames embedded; "
+                     "opens from disk, no server): every route of --pairs or --agents plays at once");
       sub.add_option("--png-view", options->pngView,
                      "The world rectangle X0,Y0,X1,Y1 the --png picture shows (default the whole map), drawn "
                      "about 1400 pixels across: a close-up of a detour round a box");

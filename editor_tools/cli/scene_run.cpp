@@ -26,6 +26,14 @@ void appendPose(std::string& bytes, const RobotPose& pose) {
   appendBytes(bytes, pose.theta);
 }
 
+std::vector<Vec2> planPoints(Vec2 from, const AgentState& state) {
+  std::vector<Vec2> points{from};
+  points.insert(points.end(), state.subgoals.begin(), state.subgoals.end());
+  return points;
+}
+
+}  // namespace
+
 AgentDef agentDef(const AgentOptions& options, Vec2 from) {
   AgentDef def;
   def.pose = {from.x, from.y, options.heading};
@@ -44,14 +52,6 @@ AgentDef agentDef(const AgentOptions& options, Vec2 from) {
   def.lookAheadMargin = options.lookAheadMargin;
   return def;
 }
-
-std::vector<Vec2> planPoints(Vec2 from, const AgentState& state) {
-  std::vector<Vec2> points{from};
-  points.insert(points.end(), state.subgoals.begin(), state.subgoals.end());
-  return points;
-}
-
-}  // namespace
 
 double defaultTimeLimit(double pathLength) { return 60.0 + 8.0 * pathLength; }
 

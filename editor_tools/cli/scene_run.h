@@ -54,6 +54,9 @@ struct AgentOptions {
 /// routes of `sgrl bake --train-policies` drive with it.
 AgentOptions withTightSpaces(AgentOptions base);
 
+/// The NPC that options describe, at from (world units) with options.heading.
+AgentDef agentDef(const AgentOptions& options, Vec2 from);
+
 struct RouteSpec {
   Vec2 from{};
   Vec2 to{};

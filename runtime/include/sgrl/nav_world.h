@@ -67,6 +67,7 @@
 #include "sgrl/physics_scene.h"
 #include "sgrl/result.h"
 #include "sgrl/robot.h"
+#include "sgrl/sensors.h"
 #include "sgrl/span.h"
 
 namespace sgrl {
@@ -317,6 +318,10 @@ class NavWorld {
   const NavWorldDef& def() const;
   /// The Box2D scene: map geometry, obstacles and one circle per agent (read-only).
   const PhysicsScene& scene() const;
+  /// The range sensors every agent decides with (D_max taken from the asset's OA policy).
+  /// sensors().read(scene(), agent(id)->pose) gives the readings that agent sees there
+  /// (its own disk contains the ray origin, so the rays never see it): for debug views.
+  const RangeSensors& sensors() const;
 
   // --- agents ------------------------------------------------------------------
   /// Adds an idle agent. Errors: invalid settings (naming the field), a centre outside

@@ -333,6 +333,7 @@ NavWorld& NavWorld::operator=(NavWorld&&) noexcept = default;
 const NavAsset& NavWorld::asset() const { return *state_->asset; }
 const NavWorldDef& NavWorld::def() const { return state_->def; }
 const PhysicsScene& NavWorld::scene() const { return state_->scene; }
+const RangeSensors& NavWorld::sensors() const { return state_->sensors; }
 double NavWorld::simulatedSeconds() const {
   return static_cast<double>(state_->fixedStepsRun) * state_->def.fixedStepSeconds;
 }
