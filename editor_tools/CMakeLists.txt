@@ -50,7 +50,7 @@ add_custom_command(OUTPUT "${bundled_policy_header}"
     -DSA=${PROJECT_SOURCE_DIR}/samples/policies/sa.json -DOA=${PROJECT_SOURCE_DIR}/samples/policies/oa.json
     -P "${PROJECT_SOURCE_DIR}/cmake/embed_policies.cmake"
   DEPENDS "${PROJECT_SOURCE_DIR}/samples/policies/sa.json" "${PROJECT_SOURCE_DIR}/samples/policies/oa.json"
-    "${PROJECT_SOURCE_DIR}/cmake/embed_policies.cmake"
+    "${PROJECT_SOURCE_DIR}/cmake/embed_policies.cmake" "${PROJECT_SOURCE_DIR}/cmake/embed_bytes.cmake"
   COMMENT "Embedding the bundled policies")
 target_sources(sgrl_tools_bake PRIVATE "${bundled_policy_header}")
 target_include_directories(sgrl_tools_bake PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
@@ -68,7 +68,7 @@ set(viewer_web_files "${CMAKE_CURRENT_SOURCE_DIR}/serve/web/viewer.html" "${CMAK
 add_custom_command(OUTPUT "${viewer_web_header}"
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${viewer_web_header} -DWEB_DIR=${CMAKE_CURRENT_SOURCE_DIR}/serve/web
     -P "${PROJECT_SOURCE_DIR}/cmake/embed_web.cmake"
-  DEPENDS ${viewer_web_files} "${PROJECT_SOURCE_DIR}/cmake/embed_web.cmake"
+  DEPENDS ${viewer_web_files} "${PROJECT_SOURCE_DIR}/cmake/embed_web.cmake" "${PROJECT_SOURCE_DIR}/cmake/embed_bytes.cmake"
   COMMENT "Embedding the viewer page")
 target_sources(sgrl_tools_serve PRIVATE "${viewer_web_header}")
 target_include_directories(sgrl_tools_serve PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
