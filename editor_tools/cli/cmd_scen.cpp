@@ -208,6 +208,10 @@ int runScenario(const ScenOptions& options, const Grid& grid, const tools::ScenF
       options.astar && ssg.median > 0.0 ? nlohmann::json(astar.median / ssg.median) : nlohmann::json(nullptr);
   report["expanded_median"] = summarize(expansions).median;
   report["build_ms"] = buildMs;
+  // Bytes the graph holds (the clearance tables included), per cell of the map.
+  report["memory_bytes"] = graph->memoryBytes();
+  report["bytes_per_cell"] =
+      static_cast<double>(graph->memoryBytes()) / (static_cast<double>(grid.width()) * grid.height());
   report["subgoals"] = graph->subgoalCount();
   report["edges"] = graph->edgeCount();
   if constexpr (std::is_same_v<Graph, TwoLevelSubgoalGraph>) {
@@ -228,8 +232,9 @@ int runScenario(const ScenOptions& options, const Grid& grid, const tools::ScenF
   } else {
     std::printf("map:         %s, %d x %d cells (raw, no alert areas)\n", options.mapPath.c_str(), grid.width(),
                 grid.height());
-    std::printf("graph:       %s, %zu subgoals, %zu edges, built in %.2f ms\n", options.graph.c_str(),
-                graph->subgoalCount(), graph->edgeCount(), buildMs);
+    std::printf("graph:       %s, %zu subgoals, %zu edges, built in %.2f ms, %.1f bytes per cell\n",
+                options.graph.c_str(), graph->subgoalCount(), graph->edgeCount(), buildMs,
+                static_cast<double>(graph->memoryBytes()) / (static_cast<double>(grid.width()) * grid.height()));
     std::printf("queries:     %d (every %d), %d unreachable rows, %d mismatches, max |error| %.3g\n", queries,
                 options.every, unreachableRows, mismatches, maxAbsError);
     std::printf("ssg:         median %.2f us, mean %.2f us, p99 %.2f us\n", ssg.median, ssg.mean, ssg.p99);

@@ -38,6 +38,33 @@ if(NOT baked_radius EQUAL 0.35 OR NOT given_radius EQUAL 0.3)
 endif()
 expect_bad_input("--radius is not valid" run "${WORK_DIR}/a.nav" --pairs 1 --radius -1)
 
+# `sgrl generate random`: seeded random obstacles and a scenario from our own grid
+# Dijkstra, which every graph kind (and grid A*) must match exactly.
+expect_success(generate random --width 48 --height 40 --obstacles 0.25 --seed 3 -o "${WORK_DIR}/r.map"
+  --scen "${WORK_DIR}/r.map.scen" --scen-starts 12 --goals-per-start 5)
+if(NOT last_out MATCHES "48 x 40 tiles, 1440 free" OR NOT last_out MATCHES "60 queries")
+  message(FATAL_ERROR "generate random did not report the map and the scenario:\n${last_out}")
+endif()
+expect_success(generate random --width 48 --height 40 --obstacles 0.25 --seed 3 -o "${WORK_DIR}/r2.map"
+  --scen "${WORK_DIR}/r2.map.scen" --scen-starts 12 --goals-per-start 5)
+file(SHA256 "${WORK_DIR}/r.map" r1)
+file(SHA256 "${WORK_DIR}/r2.map" r2)
+file(READ "${WORK_DIR}/r.map.scen" scen1)
+file(READ "${WORK_DIR}/r2.map.scen" scen2)
+string(REPLACE "r2.map" "r.map" scen2 "${scen2}")
+if(NOT r1 STREQUAL r2 OR NOT scen1 STREQUAL scen2)
+  message(FATAL_ERROR "generate random --seed 3 twice wrote different files")
+endif()
+foreach(graph simple two-level hierarchy)
+  expect_success(scen "${WORK_DIR}/r.map" "${WORK_DIR}/r.map.scen" --graph ${graph} --astar --json)
+  string(JSON mismatches GET "${last_out}" mismatches)
+  string(JSON queries GET "${last_out}" queries)
+  string(JSON bytes GET "${last_out}" bytes_per_cell)
+  if(NOT mismatches EQUAL 0 OR NOT queries EQUAL 60 OR NOT bytes GREATER 0)
+    message(FATAL_ERROR "--graph ${graph}: ${mismatches} mismatches in ${queries} queries, ${bytes} bytes per cell")
+  endif()
+endforeach()
+expect_bad_input("--obstacles" generate random --obstacles 1 -o "${WORK_DIR}/x.map")
 expect_bad_input("unknown map kind 'maze'" generate maze -o "${WORK_DIR}/x.map")
 expect_bad_input("corridorWidth" generate dungeon --corridor-width 9 -o "${WORK_DIR}/x.map")
 expect_bad_input("room fits" generate dungeon --width 16 --height 16 --min-room-side 12 --max-room-side 12
