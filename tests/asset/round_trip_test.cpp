@@ -145,6 +145,7 @@ INSTANTIATE_TEST_SUITE_P(
              "hierarchy (distance-table search)"},
         Case{"rmtst01.map", NavGraphKind::Hierarchy, HierarchySearch::Hierarchy, "hierarchy (hierarchy search)"},
         Case{"rmtst01.map", NavGraphKind::Hierarchy, HierarchySearch::TwoLevel, "hierarchy (two-level search)"},
+        Case{"rmtst01.map", NavGraphKind::Hierarchy, HierarchySearch::Landmarks, "hierarchy (landmarks search)"},
         Case{"den520d.map", NavGraphKind::Simple, HierarchySearch::Automatic, "simple"},
         Case{"den520d.map", NavGraphKind::TwoLevel, HierarchySearch::Automatic, "two-level"},
         Case{"den520d.map", NavGraphKind::Hierarchy, HierarchySearch::DistanceTable,
@@ -152,6 +153,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"den520d.map", NavGraphKind::Hierarchy, HierarchySearch::Hierarchy, "hierarchy (hierarchy search)"},
         Case{"den520d.map", NavGraphKind::Hierarchy, HierarchySearch::TwoLevel, "hierarchy (two-level search)"},
         Case{"maze512-1-0.map", NavGraphKind::TwoLevel, HierarchySearch::Automatic, "two-level"},
+        Case{"random512-10-0.map", NavGraphKind::Hierarchy, HierarchySearch::Automatic, "hierarchy (landmarks search)"},
         Case{"maze512-1-0.map", NavGraphKind::Hierarchy, HierarchySearch::Hierarchy, "hierarchy (hierarchy search)"},
         Case{"ost003d.map", NavGraphKind::Simple, HierarchySearch::Automatic, "simple"},
         Case{"ost003d.map", NavGraphKind::Hierarchy, HierarchySearch::DistanceTable,
@@ -176,8 +178,8 @@ TEST(NavAssetRoundTrip, LoadCopiesTheBytes) {
 // Serializing a loaded asset gives back the same bytes (nothing lost or reordered).
 TEST(NavAssetRoundTrip, ReserializingALoadedAssetGivesTheSameBytes) {
   for (NavGraphKind kind : {NavGraphKind::Simple, NavGraphKind::TwoLevel, NavGraphKind::Hierarchy})
-    for (HierarchySearch search :
-         {HierarchySearch::DistanceTable, HierarchySearch::Hierarchy, HierarchySearch::TwoLevel}) {
+    for (HierarchySearch search : {HierarchySearch::DistanceTable, HierarchySearch::Hierarchy,
+                                   HierarchySearch::TwoLevel, HierarchySearch::Landmarks}) {
       if (kind != NavGraphKind::Hierarchy && search != HierarchySearch::DistanceTable) continue;
       const std::vector<std::uint8_t> bytes = smallAssetBytes(kind, search, 32);
       Result<NavAsset> loaded = loadBytes(bytes);

@@ -9,6 +9,7 @@
 
 #include "../search/search_oracles.h"
 #include "sgrl/subgoal_hierarchy.h"
+#include "sgrl/two_level_subgoal_graph.h"
 
 namespace sgrl {
 namespace {
@@ -104,6 +105,50 @@ TEST(SubgoalHierarchy, AutomaticChoiceTakesTheDistanceTableWhenItFits) {
       }
     }
   }
+}
+
+// Landmarks: as many as fit the memory limit (4 bytes per subgoal and landmark on top of
+// the two-level graph), and exact across disconnected parts (landmarks sit in the
+// largest component only; a small walled-off part and pockets get octile bounds).
+TEST(SubgoalHierarchy, LandmarksFitTheMemoryLimitAndStayExactAcrossComponents) {
+  Grid grid = test::randomMap(90, 70, 0.25, 31);
+  grid.setBlocked(CellRect{60, 0, 61, 70});  // a wall: the strip right of it is its own part
+  const auto twoLevel = TwoLevelSubgoalGraph::build(grid);
+  ASSERT_TRUE(twoLevel.ok());
+  const std::size_t perLandmark = (twoLevel->subgoalCount() + 1) * sizeof(std::uint32_t);
+  SubgoalHierarchySettings three{HierarchySearch::Landmarks};
+  three.memoryByteLimit = twoLevel->memoryBytes() + 3 * perLandmark;
+  SubgoalHierarchySettings two = three;
+  two.memoryByteLimit -= 1;
+  const auto withThree = SubgoalHierarchy::build(grid, three), withTwo = SubgoalHierarchy::build(grid, two);
+  ASSERT_TRUE(withThree.ok() && withTwo.ok());
+  ASSERT_EQ(withThree->search(), HierarchySearch::Landmarks);
+  EXPECT_EQ(withThree->landmarkCount(), 3);
+  EXPECT_EQ(withTwo->landmarkCount(), 2);
+  EXPECT_LE(withThree->memoryBytes(), three.memoryByteLimit);
+  for (int i = 0; i < withThree->landmarkCount(); ++i) EXPECT_LT(withThree->subgoal(withThree->landmark(i)).x, 60);
+  SubgoalHierarchyWorkspace ws;
+  for (const Cell s : test::randomFreeCells(grid, 12, 4)) {
+    const auto dist = test::dijkstraFrom(grid, s);
+    for (const Cell g : test::randomFreeCells(grid, 40, s.x * 5 + s.y)) {
+      const GridPath p = withThree->findPath(s, g, ws);
+      const double truth = dist[grid.index(g.x, g.y)];
+      if (std::isinf(truth)) {
+        EXPECT_EQ(p.status, PathStatus::Unreachable);
+      } else {
+        ASSERT_EQ(p.status, PathStatus::Found);
+        EXPECT_NEAR(p.length, truth, 1e-9 * std::max(1.0, truth));
+      }
+    }
+  }
+  // Under Automatic with no room for one landmark, two-level A* stays.
+  SubgoalHierarchySettings none;
+  none.distanceTableByteLimit = 0;
+  none.memoryByteLimit = twoLevel->memoryBytes();
+  const auto automatic = SubgoalHierarchy::build(grid, none);
+  ASSERT_TRUE(automatic.ok());
+  EXPECT_NE(automatic->search(), HierarchySearch::Landmarks);
+  EXPECT_EQ(automatic->landmarkCount(), 0);
 }
 
 TEST(SubgoalHierarchy, ForcedTwoLevelBuildsNoHierarchyAndAnswersTheSame) {

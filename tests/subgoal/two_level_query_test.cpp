@@ -102,7 +102,7 @@ void expectOptimalDirectSequence(const Grid& grid, const Graph& graph, Cell s, C
 
 // The graph kinds under test: the two-level graph, the hierarchy forced to search its
 // contraction hierarchy (Automatic would pick the table or two-level A* on small maps),
-// and the hierarchy forced to use its distance table.
+// the hierarchy forced to use its distance table, and forced to use landmarks.
 struct TwoLevelKind {
   using Graph = TwoLevelSubgoalGraph;
   using Workspace = TwoLevelQueryWorkspace;
@@ -128,9 +128,17 @@ struct DistanceTableKind {
     return table.ok() ? std::move(table) : Graph::build(grid);
   }
 };
+// The hierarchy forced to run two-level A* with landmark bounds (as many as fit).
+struct LandmarksKind {
+  using Graph = SubgoalHierarchy;
+  using Workspace = SubgoalHierarchyWorkspace;
+  static constexpr const char* kName = "Landmarks";
+  static constexpr HierarchySearch kSearch = HierarchySearch::Landmarks;
+  static Result<Graph> build(const Grid& grid) { return Graph::build(grid, SubgoalHierarchySettings{kSearch}); }
+};
 template <class Kind>
 class SubgoalLevelsQuery : public ::testing::Test {};
-using Kinds = ::testing::Types<TwoLevelKind, HierarchyKind, DistanceTableKind>;
+using Kinds = ::testing::Types<TwoLevelKind, HierarchyKind, DistanceTableKind, LandmarksKind>;
 class KindName {
  public:
   template <class T>

@@ -32,6 +32,12 @@
 // which octile lower bounds rule out without reading the table; the answer is read off
 // the first-edge table and expanded as above.
 //
+// Landmarks (docs/subgoal-hierarchy.md, "Landmarks"): where neither fits nor pays
+// (random and cluttered maps: tens of thousands of global subgoals, a global level that
+// densifies when contracted), the build instead stores the exact distance from a few
+// landmark subgoals to every subgoal, and queries run the two-level A* with the ALT
+// bound max(octile, |d(L, v) - d(L, goal)|), which stays consistent on octile grids.
+//
 // Thread safety: a built hierarchy is immutable; any number of threads may query it at
 // once, each with its own SubgoalHierarchyWorkspace.
 
@@ -51,6 +57,7 @@ class SubgoalHierarchy;
 namespace detail {
 struct SubgoalHierarchyState;
 struct SubgoalHierarchyQuery;
+struct LandmarkBound;
 }  // namespace detail
 
 /// Per-thread scratch memory of SubgoalHierarchy queries (node arrays reset by a
@@ -74,14 +81,19 @@ class SubgoalHierarchyWorkspace {
 /// How a SubgoalHierarchy answers queries.
 enum class HierarchySearch {
   Automatic,      ///< the distance table when it fits its memory limit, else the one of
-                  ///< Hierarchy and TwoLevel that did less work on 64 seeded random queries
+                  ///< Hierarchy and TwoLevel that did less work on 64 seeded random queries,
+                  ///< TwoLevel becoming Landmarks when a landmark fits memoryByteLimit
+                  ///< and they save a tenth of the expansions on those queries
   Hierarchy,      ///< always the hierarchy (unless its contraction exceeded the work budget)
   TwoLevel,       ///< always two-level A* (no contraction is done)
   DistanceTable,  ///< always the distance table (the build fails when it exceeds its limit)
+  Landmarks,      ///< two-level A* with landmark (ALT) bounds (as many landmarks as fit
+                  ///< memoryByteLimit, at least one; two-level A* on a map without global
+                  ///< subgoals)
 };
 
 /// Name of a search as the tools print it: "automatic", "hierarchy", "two-level",
-/// "distance-table".
+/// "distance-table", "landmarks".
 const char* hierarchySearchName(HierarchySearch search);
 
 struct SubgoalHierarchySettings {
@@ -91,6 +103,13 @@ struct SubgoalHierarchySettings {
   /// up to 1,326 global subgoals. 0 never builds a table under Automatic. Limits: any;
   /// tables need fewer than 65,535 global subgoals in any case.
   std::size_t distanceTableByteLimit = std::size_t{16} << 20;
+  /// Memory the whole hierarchy may take with its landmarks, in bytes (the two-level
+  /// graph included; 4 bytes per subgoal and landmark): Automatic uses landmarks instead
+  /// of plain two-level A* when at least one fits, and takes as many as fit up to
+  /// maxLandmarks. Limits: any.
+  std::size_t memoryByteLimit = std::size_t{16} << 20;
+  /// Most landmarks kept, 1 to 16 (each costs the query one look-up per node it reaches).
+  int maxLandmarks = 8;
 };
 
 class SubgoalHierarchy {
@@ -118,6 +137,10 @@ class SubgoalHierarchy {
   bool searchesHierarchy() const { return search_ == HierarchySearch::Hierarchy; }
   /// Bytes of the distance table (0 unless search() is DistanceTable).
   std::size_t distanceTableBytes() const;
+  /// Landmarks whose distances the build kept (0 unless search() is Landmarks).
+  int landmarkCount() const { return landmarkCount_; }
+  /// Subgoal id of landmark i (0 <= i < landmarkCount()).
+  std::uint32_t landmark(int i) const { return landmarks_[static_cast<std::size_t>(i)]; }
   /// Subgoal id of the node of rank r (0 = contracted first).
   std::uint32_t subgoalOfRank(std::uint32_t rank) const { return subgoalOfNode_[rank]; }
   /// Bytes held, the two-level graph included.
@@ -144,6 +167,7 @@ class SubgoalHierarchy {
  private:
   friend class NavGraphCodec;                   // writes and reads the arrays of a baked asset (runtime/src/asset)
   friend struct detail::SubgoalHierarchyQuery;  // the query (runtime/src/subgoal/subgoal_hierarchy_query.h)
+  friend struct detail::LandmarkBound;          // the landmark search's heuristic
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   /// An edge from a node to a node of higher rank.
   struct UpEdge {
@@ -161,6 +185,13 @@ class SubgoalHierarchy {
   static constexpr double kBoundSlack = 1e-7;
   void buildDistanceTable();
   void chooseSearch();
+  std::size_t sampleWork() const;
+  void addLandmarks(const SubgoalHierarchySettings& settings);
+  /// Fills the landmark rows for count landmarks; false (and none kept) when a distance
+  /// has more than 65,535 moves of one kind.
+  bool buildLandmarks(int count);
+  /// Landmarks that fit settings.memoryByteLimit (0 when none does), at most maxLandmarks.
+  int landmarksThatFit(const SubgoalHierarchySettings& settings) const;
 
   TwoLevelSubgoalGraph twoLevel_;
   std::vector<std::uint32_t> nodeOfSubgoal_;  // per subgoal: its node, kNone for a local one
@@ -175,6 +206,13 @@ class SubgoalHierarchy {
   // or the same node).
   std::vector<double> tableDistance_;
   std::vector<std::uint16_t> tableFirstSlot_;
+  // Landmarks: row per subgoal id of landmarkCount_ exact distances from each landmark,
+  // packed as cardinal moves | diagonal moves << 16 (length = a + b sqrt2, exact), or
+  // kNoLandmarkDistance where the landmark does not reach the subgoal.
+  static constexpr std::uint32_t kNoLandmarkDistance = 0xFFFFFFFFu;
+  int landmarkCount_ = 0;
+  std::vector<std::uint32_t> landmarks_;         // subgoal ids
+  std::vector<std::uint32_t> landmarkDistance_;  // subgoalCount() x landmarkCount_
   HierarchySearch search_ = HierarchySearch::TwoLevel;
 };
 

@@ -20,6 +20,7 @@ constexpr std::uint64_t kSeedFlag = detail::SubgoalHierarchyState::kSeedFlag;
 constexpr std::uint32_t kSearchHierarchy = 1;
 constexpr std::uint32_t kSearchTwoLevel = 2;
 constexpr std::uint32_t kSearchDistanceTable = 3;
+constexpr std::uint32_t kSearchLandmarks = 4;  // the arrays of code 2 (all empty), then the landmarks
 
 std::string number(std::uint64_t value) { return std::to_string(value); }
 
@@ -177,6 +178,7 @@ bool NavGraphCodec::readTwoLevel(ByteReader& in, const Grid& planning, SubgoalCl
 void NavGraphCodec::writeHierarchy(ByteWriter& out, const SubgoalHierarchy& h) {
   out.u32(h.search_ == HierarchySearch::Hierarchy       ? kSearchHierarchy
           : h.search_ == HierarchySearch::DistanceTable ? kSearchDistanceTable
+          : h.search_ == HierarchySearch::Landmarks     ? kSearchLandmarks
                                                         : kSearchTwoLevel);
   out.array(h.subgoalOfNode_);
   out.array(h.upOffsets_);
@@ -196,6 +198,44 @@ void NavGraphCodec::writeHierarchy(ByteWriter& out, const SubgoalHierarchy& h) {
   out.array(length);
   out.array(h.tableDistance_);
   out.array(h.tableFirstSlot_);
+  if (h.search_ == HierarchySearch::Landmarks) {
+    out.array(h.landmarks_);
+    out.array(h.landmarkDistance_);
+  }
+}
+
+// Landmark rows (subgoal_hierarchy.h): the landmarks are global subgoals, each at distance
+// 0 from itself, and across every edge of the two-level graph the distances of its ends
+// differ by at most the edge's length (what keeps the A* bound consistent and so the
+// answers optimal).
+bool NavGraphCodec::checkLandmarks(ByteReader& in, const TwoLevelSubgoalGraph& tl,
+                                   const std::vector<std::uint32_t>& landmarks,
+                                   const std::vector<std::uint32_t>& distance) {
+  const std::size_t n = tl.subgoalCount(), count = landmarks.size();
+  if (count < 1 || count > 16) return in.fail("landmarks", "holds " + number(count) + " landmarks, expected 1 to 16");
+  if (distance.size() != n * count)
+    return in.fail("landmark_distance",
+                   "holds " + number(distance.size()) + " entries, expected " + number(n) + " x " + number(count));
+  const auto length = [](std::uint32_t packed) { return (packed & 0xFFFFu) + (packed >> 16) * kSqrt2; };
+  for (std::size_t l = 0; l < count; ++l) {
+    const std::uint32_t id = landmarks[l];
+    if (id >= n || !tl.global_[id]) return in.fail("landmarks", "entry " + number(l) + " is not a global subgoal");
+    if (distance[id * count + l] != 0)
+      return in.fail("landmark_distance", "a landmark is not at distance 0 from itself");
+  }
+  for (std::size_t u = 0; u < n; ++u)
+    for (std::uint32_t e = tl.offsets_[u]; e < tl.offsets_[u + 1]; ++e) {
+      const std::size_t v = tl.edges_[e].target;
+      const double edgeLength = octileDistance(tl.cells_[u], tl.cells_[v]);
+      for (std::size_t l = 0; l < count; ++l) {
+        const std::uint32_t a = distance[u * count + l], b = distance[v * count + l];
+        if (a != SubgoalHierarchy::kNoLandmarkDistance && b != SubgoalHierarchy::kNoLandmarkDistance &&
+            std::abs(length(a) - length(b)) > edgeLength + 1e-9)
+          return in.fail("landmark_distance",
+                         "differs across the edge " + number(u) + " - " + number(v) + " by more than its length");
+      }
+    }
+  return true;
 }
 
 bool NavGraphCodec::readHierarchy(ByteReader& in, TwoLevelSubgoalGraph twoLevel, SubgoalHierarchy& out) {
@@ -209,18 +249,26 @@ bool NavGraphCodec::readHierarchy(ByteReader& in, TwoLevelSubgoalGraph twoLevel,
   const std::uint64_t ups = target.size();
   if (!in.array("up_midpoint", midpoint, ups) || !in.array("up_first", first, ups) ||
       !in.array("up_second", second, ups) || !in.array("up_length", length, ups) ||
-      !in.array("table_distance", tableDistance) ||
-      !in.array("table_first_slot", tableFirstSlot, tableDistance.size()) || !in.expectEnd())
+      !in.array("table_distance", tableDistance) || !in.array("table_first_slot", tableFirstSlot, tableDistance.size()))
     return false;
+  std::vector<std::uint32_t> landmarks, landmarkDistance;
+  if (searchCode == kSearchLandmarks &&
+      (!in.array("landmarks", landmarks) || !in.array("landmark_distance", landmarkDistance)))
+    return false;
+  if (!in.expectEnd()) return false;
 
   const TwoLevelSubgoalGraph& tl = twoLevel;
   const std::size_t n = tl.subgoalCount();
   const std::size_t nodes = subgoalOfNode.size();
   std::vector<std::uint32_t> nodeOfSubgoal;
   HierarchySearch search = HierarchySearch::TwoLevel;
-  if (searchCode == kSearchTwoLevel) {
+  if (searchCode == kSearchTwoLevel || searchCode == kSearchLandmarks) {
     if (nodes != 0 || !upOffsets.empty() || ups != 0 || !tableDistance.empty())
       return in.fail("search", "two-level search stores no hierarchy arrays, but some are not empty");
+    if (searchCode == kSearchLandmarks) {
+      if (!checkLandmarks(in, tl, landmarks, landmarkDistance)) return false;
+      search = HierarchySearch::Landmarks;
+    }
   } else if (searchCode == kSearchDistanceTable) {
     search = HierarchySearch::DistanceTable;
     // Nodes are the global subgoals in id order.
@@ -317,8 +365,8 @@ bool NavGraphCodec::readHierarchy(ByteReader& in, TwoLevelSubgoalGraph twoLevel,
       }
     if (!tableDistance.empty()) return in.fail("table_distance", "a contraction hierarchy stores no distance table");
   } else {
-    return in.fail("search",
-                   "is " + number(searchCode) + ", expected 1 (hierarchy), 2 (two-level) or 3 (distance table)");
+    return in.fail("search", "is " + number(searchCode) +
+                                 ", expected 1 (hierarchy), 2 (two-level), 3 (distance table) or 4 (landmarks)");
   }
 
   SubgoalHierarchy& h = out;
@@ -338,6 +386,9 @@ bool NavGraphCodec::readHierarchy(ByteReader& in, TwoLevelSubgoalGraph twoLevel,
     }
   h.tableDistance_ = std::move(tableDistance);
   h.tableFirstSlot_ = std::move(tableFirstSlot);
+  h.landmarkCount_ = static_cast<int>(landmarks.size());
+  h.landmarks_ = std::move(landmarks);
+  h.landmarkDistance_ = std::move(landmarkDistance);
   return true;
 }
 

@@ -27,6 +27,8 @@ class NavGraphCodec {
   static bool readTwoLevel(asset::ByteReader& in, const Grid& planning, SubgoalClearance clearance,
                            TwoLevelSubgoalGraph& out);
   static bool readHierarchy(asset::ByteReader& in, TwoLevelSubgoalGraph twoLevel, SubgoalHierarchy& out);
+  static bool checkLandmarks(asset::ByteReader& in, const TwoLevelSubgoalGraph& twoLevel,
+                             const std::vector<std::uint32_t>& landmarks, const std::vector<std::uint32_t>& distance);
 };
 
 }  // namespace sgrl

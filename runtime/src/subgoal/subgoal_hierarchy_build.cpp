@@ -166,10 +166,15 @@ class SubgoalHierarchy::Builder {
   bool contractAll() {
     using Entry = std::pair<int, std::uint32_t>;  // (priority, node): lowest first, ties by index
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-    for (std::uint32_t v = 0; v < subgoalOf_.size(); ++v) {
+    const std::size_t count = subgoalOf_.size();
+    for (std::uint32_t v = 0; v < count; ++v) {
       queue.push({priority(v), v});
       if (work_ > workBudget_) return false;
+      // Once a sixteenth of the nodes has been seen, give up as soon as this first pass
+      // alone heads past the budget (random maps: seconds saved, the end is the same).
+      if (16 * (v + 1) >= count && work_ * count > workBudget_ * (v + 1)) return false;
     }
+    const std::size_t firstPassWork = work_;
     std::uint32_t rank = 0;
     while (!queue.empty()) {
       const auto [p, v] = queue.top();
@@ -182,6 +187,9 @@ class SubgoalHierarchy::Builder {
       }
       contract(v, rank++, scratch_);  // scratch_: v's shortcuts from priority(v)
       if (work_ > workBudget_) return false;
+      // Likewise once a sixteenth is contracted: contraction only gets dearer as the
+      // remaining graph densifies, so heading past the budget at this pace means failing.
+      if (16 * rank >= count && (work_ - firstPassWork) * count / rank + firstPassWork > workBudget_) return false;
     }
     return true;
   }
@@ -277,26 +285,28 @@ Result<SubgoalHierarchy> SubgoalHierarchy::build(const Grid& planningGrid, const
     return hierarchy;
   }
 
-  const bool contracted = settings.search != HierarchySearch::TwoLevel && Builder(hierarchy).run() &&
+  const bool contracted = settings.search != HierarchySearch::TwoLevel &&
+                          settings.search != HierarchySearch::Landmarks && Builder(hierarchy).run() &&
                           hierarchy.up_.size() < detail::SubgoalHierarchyState::kSeedFlag;
   hierarchy.search_ = contracted ? HierarchySearch::Hierarchy : HierarchySearch::TwoLevel;
   if (contracted && settings.search == HierarchySearch::Automatic) hierarchy.chooseSearch();
   if (hierarchy.search_ == HierarchySearch::TwoLevel) {
-    hierarchy.nodeOfSubgoal_.clear();
-    hierarchy.subgoalOfNode_.clear();
-    hierarchy.upOffsets_.clear();
-    hierarchy.up_.clear();
-    hierarchy.lowEnd_.clear();
+    // (Released, not just emptied: memoryBytes() counts what is held.)
+    hierarchy.nodeOfSubgoal_ = {};
+    hierarchy.subgoalOfNode_ = {};
+    hierarchy.upOffsets_ = {};
+    hierarchy.up_ = {};
+    hierarchy.lowEnd_ = {};
     hierarchy.shortcutCount_ = 0;
+    if (settings.search == HierarchySearch::Landmarks || settings.search == HierarchySearch::Automatic)
+      hierarchy.addLandmarks(settings);
   }
   return hierarchy;
 }
 
-// Runs seeded random queries with both searches and keeps the hierarchy only when it
-// settles fewer nodes in total than two-level A* expands (the hierarchy wins on long
-// winding paths: mazes, rooms; A* with the octile heuristic wins on open maps, where it
-// walks almost straight to the goal).
-void SubgoalHierarchy::chooseSearch() {
+// Nodes expanded by seeded random queries with the current search (the same pairs on
+// every call, so two searches are compared on the same queries).
+std::size_t SubgoalHierarchy::sampleWork() const {
   const Grid& g = grid();
   std::mt19937_64 random(kSampleSeed);
   const auto randomFreeCell = [&]() -> std::optional<Cell> {
@@ -308,25 +318,50 @@ void SubgoalHierarchy::chooseSearch() {
     return std::nullopt;
   };
   SubgoalHierarchyWorkspace ws;
-  TwoLevelQueryWorkspace twoLevelWs;
   GridPath path;
-  std::size_t hierarchyWork = 0, twoLevelWork = 0;
+  std::size_t work = 0;
   for (int i = 0; i < kSampleQueries; ++i) {
     const auto a = randomFreeCell(), b = randomFreeCell();
     if (!a || !b) break;
-    twoLevel_.findPath(*a, *b, twoLevelWs, path, 0);
-    twoLevelWork += twoLevelWs.expandedCount();
     findPath(*a, *b, ws, path, 0);
-    hierarchyWork += ws.expandedCount();
+    work += ws.expandedCount();
   }
+  return work;
+}
+
+// Keeps the hierarchy only when it settles fewer nodes in total than two-level A*
+// expands (the hierarchy wins on long winding paths: mazes, rooms; A* with the octile
+// heuristic wins on open maps, where it walks almost straight to the goal).
+void SubgoalHierarchy::chooseSearch() {
+  const std::size_t hierarchyWork = sampleWork();
+  search_ = HierarchySearch::TwoLevel;
+  const std::size_t twoLevelWork = sampleWork();
   search_ = hierarchyWork < twoLevelWork ? HierarchySearch::Hierarchy : HierarchySearch::TwoLevel;
+}
+
+// Landmarks for two-level A*: forced, or (Automatic) when at least one fits the memory
+// limit and they save a tenth of the expansions on the sample queries (on open maps the
+// octile distance is nearly exact already, and a bound costs a look-up per landmark).
+void SubgoalHierarchy::addLandmarks(const SubgoalHierarchySettings& settings) {
+  const bool forced = settings.search == HierarchySearch::Landmarks;
+  const int count = forced ? std::max(landmarksThatFit(settings), 1) : landmarksThatFit(settings);
+  if (count == 0) return;
+  const std::size_t twoLevelWork = forced ? 0 : sampleWork();
+  if (!buildLandmarks(count)) return;
+  search_ = HierarchySearch::Landmarks;
+  if (forced || 10 * sampleWork() < 9 * twoLevelWork) return;
+  search_ = HierarchySearch::TwoLevel;
+  landmarkCount_ = 0;
+  landmarks_ = {};
+  landmarkDistance_ = {};
 }
 
 std::size_t SubgoalHierarchy::memoryBytes() const {
   return twoLevel_.memoryBytes() +
          (nodeOfSubgoal_.capacity() + subgoalOfNode_.capacity() + upOffsets_.capacity() + lowEnd_.capacity()) *
              sizeof(std::uint32_t) +
-         up_.capacity() * sizeof(UpEdge) + distanceTableBytes();
+         up_.capacity() * sizeof(UpEdge) + distanceTableBytes() +
+         (landmarks_.capacity() + landmarkDistance_.capacity()) * sizeof(std::uint32_t);
 }
 
 }  // namespace sgrl

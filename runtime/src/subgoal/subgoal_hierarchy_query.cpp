@@ -289,6 +289,11 @@ PathStatus SubgoalHierarchy::findPath(Cell start, Cell goal, SubgoalHierarchyWor
   if (!beginPathQuery(twoLevel_.grid_, start, goal, snapRadius, out)) return out.status;
   ws.expanded = 0;
   if (twoLevel_.clearance_.directHReachable(out.start, out.goal)) return setDirectPath(out);
+  if (search_ == HierarchySearch::Landmarks) {
+    const PathStatus status = SubgoalHierarchyQuery::findPathWithLandmarks(*this, out.start, out.goal, ws, out);
+    ws.expanded = ws.landmarkSearch.expanded;
+    return status;
+  }
   if (search_ == HierarchySearch::DistanceTable)
     return SubgoalHierarchyQuery::findPathInTable(*this, out.start, out.goal, ws, out);
   return SubgoalHierarchyQuery::findPathInHierarchy(*this, out.start, out.goal, ws, out);

@@ -96,6 +96,7 @@ struct SubgoalHierarchyState {
   std::vector<ExpandFrame> stack;
   std::vector<TwoLevelExpandFrame> twoLevelStack;  // expands the two-level graph's added edges
   TwoLevelQueryWorkspace twoLevel;                 // queries of HierarchySearch::TwoLevel
+  TwoLevelQueryState landmarkSearch;               // queries of HierarchySearch::Landmarks
   std::uint32_t stamp = 0;
   std::size_t expanded = 0;
 };
@@ -105,6 +106,9 @@ struct SubgoalHierarchyState {
 struct SubgoalHierarchyQuery {
   static PathStatus findPathInHierarchy(const SubgoalHierarchy& h, Cell start, Cell goal, SubgoalHierarchyState& ws,
                                         GridPath& out);
+  /// Two-level A* with the landmark bound (subgoal_hierarchy_landmarks.cpp).
+  static PathStatus findPathWithLandmarks(const SubgoalHierarchy& h, Cell start, Cell goal, SubgoalHierarchyState& ws,
+                                          GridPath& out);
   static PathStatus findPathInTable(const SubgoalHierarchy& h, Cell start, Cell goal, SubgoalHierarchyState& ws,
                                     GridPath& out);
   /// Cheapest route from the start contacts to the goal contacts through local subgoals

@@ -17,16 +17,6 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-const char* hierarchySearchName(HierarchySearch search) {
-  switch (search) {
-    case HierarchySearch::Automatic: return "automatic";
-    case HierarchySearch::Hierarchy: return "hierarchy";
-    case HierarchySearch::TwoLevel: return "two-level";
-    case HierarchySearch::DistanceTable: return "distance-table";
-  }
-  return "unknown";
-}
-
 std::size_t SubgoalHierarchy::distanceTableBytes() const {
   return tableDistance_.capacity() * sizeof(double) + tableFirstSlot_.capacity() * sizeof(std::uint16_t);
 }

@@ -3,10 +3,12 @@
 // hides) and the query's steps that read the graph's arrays. Not API.
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "sgrl/detail/portability.h"
 #include "sgrl/grid.h"
+#include "sgrl/grid_path.h"
 #include "sgrl/two_level_subgoal_graph.h"
 
 namespace sgrl::detail {
@@ -62,8 +64,25 @@ struct TwoLevelQueryState {
   Cell cachedGoal{-1, -1};
 };
 
+/// NodeState::info and node-id conventions of the query.
+namespace TwoLevelQueryFlags {
+constexpr std::uint32_t kNoNode = 0xFFFFFFFFu;
+constexpr double kUnreached = std::numeric_limits<double>::infinity();
+constexpr std::uint32_t kExpanded = 1;  // NodeState::info bit 0
+constexpr std::uint32_t slotInfo(std::size_t slot) { return static_cast<std::uint32_t>(slot + 1) << 1; }
+constexpr bool hasGoalLink(std::uint32_t info) { return (info >> 1) != 0; }
+constexpr std::uint32_t goalSlotOf(std::uint32_t info) { return (info >> 1) - 1; }
+}  // namespace TwoLevelQueryFlags
+
 /// The query steps of TwoLevelSubgoalGraph (a friend of it).
 struct TwoLevelQuery {
+  /// The A* of TwoLevelSubgoalGraph::findPath after snapping and the direct-path test
+  /// (two_level_search.h). heuristic.begin(ws) is called once the goal links are known;
+  /// heuristic(id, cell) must be a consistent lower bound on the distance from subgoal id
+  /// (or the start, id subgoalCount()) at cell to the goal.
+  template <class Heuristic>
+  static PathStatus search(const TwoLevelSubgoalGraph& graph, Cell start, Cell goal, TwoLevelQueryState& ws,
+                           GridPath& out, Heuristic& heuristic);
   /// Starts a query in ws: new stamp, node records of this graph.
   static void prepare(const TwoLevelSubgoalGraph& graph, TwoLevelQueryState& ws);
   /// Marks every node with a link to the goal (see the definition).
