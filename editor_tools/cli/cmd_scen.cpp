@@ -224,6 +224,7 @@ int runScenario(const ScenOptions& options, const Grid& grid, const tools::ScenF
     report["search"] = hierarchySearchName(graph->search());  // chosen at build time
     report["distance_table_bytes"] = graph->distanceTableBytes();
     report["shortcuts"] = graph->shortcutCount();
+    report["landmarks"] = graph->landmarkCount();
   }
 
   for (const std::string& line : mismatchLines) std::fprintf(stderr, "mismatch: %s\n", line.c_str());

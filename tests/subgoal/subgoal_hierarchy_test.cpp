@@ -45,6 +45,25 @@ Grid perfectMaze(int cellsX, int cellsY, std::uint64_t seed) {
   return grid;
 }
 
+// Lengths (and unreachable pairs) of random free pairs against an independent Dijkstra.
+void expectDijkstraLengths(const SubgoalHierarchy& h, const Grid& grid, int starts, int goalsPerStart,
+                           std::uint64_t seed) {
+  SubgoalHierarchyWorkspace ws;
+  for (const Cell s : test::randomFreeCells(grid, starts, seed)) {
+    const auto dist = test::dijkstraFrom(grid, s);
+    for (const Cell g : test::randomFreeCells(grid, goalsPerStart, s.x * 7 + s.y)) {
+      const GridPath p = h.findPath(s, g, ws);
+      const double truth = dist[grid.index(g.x, g.y)];
+      if (std::isinf(truth)) {
+        EXPECT_EQ(p.status, PathStatus::Unreachable);
+      } else {
+        ASSERT_EQ(p.status, PathStatus::Found);
+        EXPECT_NEAR(p.length, truth, 1e-9 * std::max(1.0, truth));
+      }
+    }
+  }
+}
+
 TEST(SubgoalHierarchy, AutomaticChoiceFollowsTheMap) {
   // Without a distance table: the hierarchy on a maze, two-level A* on an open map.
   SubgoalHierarchySettings noTable;
@@ -91,20 +110,7 @@ TEST(SubgoalHierarchy, AutomaticChoiceTakesTheDistanceTableWhenItFits) {
   const auto table = SubgoalHierarchy::build(twoMazes);
   ASSERT_TRUE(table.ok());
   ASSERT_EQ(table->search(), HierarchySearch::DistanceTable);
-  SubgoalHierarchyWorkspace ws;
-  for (const Cell s : test::randomFreeCells(twoMazes, 10, 9)) {
-    const auto dist = test::dijkstraFrom(twoMazes, s);
-    for (const Cell g : test::randomFreeCells(twoMazes, 30, s.x * 7 + s.y)) {
-      const GridPath p = table->findPath(s, g, ws);
-      const double truth = dist[twoMazes.index(g.x, g.y)];
-      if (std::isinf(truth)) {
-        EXPECT_EQ(p.status, PathStatus::Unreachable);
-      } else {
-        ASSERT_EQ(p.status, PathStatus::Found);
-        EXPECT_NEAR(p.length, truth, 1e-9 * std::max(1.0, truth));
-      }
-    }
-  }
+  expectDijkstraLengths(*table, twoMazes, 10, 30, 9);
 }
 
 // Landmarks: as many as fit the memory limit (4 bytes per subgoal and landmark on top of
@@ -127,20 +133,7 @@ TEST(SubgoalHierarchy, LandmarksFitTheMemoryLimitAndStayExactAcrossComponents) {
   EXPECT_EQ(withTwo->landmarkCount(), 2);
   EXPECT_LE(withThree->memoryBytes(), three.memoryByteLimit);
   for (int i = 0; i < withThree->landmarkCount(); ++i) EXPECT_LT(withThree->subgoal(withThree->landmark(i)).x, 60);
-  SubgoalHierarchyWorkspace ws;
-  for (const Cell s : test::randomFreeCells(grid, 12, 4)) {
-    const auto dist = test::dijkstraFrom(grid, s);
-    for (const Cell g : test::randomFreeCells(grid, 40, s.x * 5 + s.y)) {
-      const GridPath p = withThree->findPath(s, g, ws);
-      const double truth = dist[grid.index(g.x, g.y)];
-      if (std::isinf(truth)) {
-        EXPECT_EQ(p.status, PathStatus::Unreachable);
-      } else {
-        ASSERT_EQ(p.status, PathStatus::Found);
-        EXPECT_NEAR(p.length, truth, 1e-9 * std::max(1.0, truth));
-      }
-    }
-  }
+  expectDijkstraLengths(*withThree, grid, 12, 40, 4);
   // Under Automatic with no room for one landmark, two-level A* stays.
   SubgoalHierarchySettings none;
   none.distanceTableByteLimit = 0;

@@ -109,12 +109,16 @@ struct TwoLevelKind {
   static constexpr const char* kName = "TwoLevel";
   static Result<Graph> build(const Grid& grid) { return Graph::build(grid); }
 };
-struct HierarchyKind {
+// The hierarchy with one search forced.
+template <HierarchySearch kForced>
+struct ForcedSearchKind {
   using Graph = SubgoalHierarchy;
   using Workspace = SubgoalHierarchyWorkspace;
-  static constexpr const char* kName = "Hierarchy";
-  static constexpr HierarchySearch kSearch = HierarchySearch::Hierarchy;
+  static constexpr HierarchySearch kSearch = kForced;
   static Result<Graph> build(const Grid& grid) { return Graph::build(grid, SubgoalHierarchySettings{kSearch}); }
+};
+struct HierarchyKind : ForcedSearchKind<HierarchySearch::Hierarchy> {
+  static constexpr const char* kName = "Hierarchy";
 };
 struct DistanceTableKind {
   using Graph = SubgoalHierarchy;
@@ -128,13 +132,9 @@ struct DistanceTableKind {
     return table.ok() ? std::move(table) : Graph::build(grid);
   }
 };
-// The hierarchy forced to run two-level A* with landmark bounds (as many as fit).
-struct LandmarksKind {
-  using Graph = SubgoalHierarchy;
-  using Workspace = SubgoalHierarchyWorkspace;
+// Two-level A* with landmark bounds (as many as fit).
+struct LandmarksKind : ForcedSearchKind<HierarchySearch::Landmarks> {
   static constexpr const char* kName = "Landmarks";
-  static constexpr HierarchySearch kSearch = HierarchySearch::Landmarks;
-  static Result<Graph> build(const Grid& grid) { return Graph::build(grid, SubgoalHierarchySettings{kSearch}); }
 };
 template <class Kind>
 class SubgoalLevelsQuery : public ::testing::Test {};
