@@ -102,19 +102,23 @@ void expectOptimalDirectSequence(const Grid& grid, const Graph& graph, Cell s, C
 
 // The graph kinds under test: the two-level graph, the hierarchy forced to search its
 // contraction hierarchy (Automatic would pick the table or two-level A* on small maps),
-// and the hierarchy forced to use its distance table.
+// the hierarchy forced to use its distance table, and forced to use landmarks.
 struct TwoLevelKind {
   using Graph = TwoLevelSubgoalGraph;
   using Workspace = TwoLevelQueryWorkspace;
   static constexpr const char* kName = "TwoLevel";
   static Result<Graph> build(const Grid& grid) { return Graph::build(grid); }
 };
-struct HierarchyKind {
+// The hierarchy with one search forced.
+template <HierarchySearch kForced>
+struct ForcedSearchKind {
   using Graph = SubgoalHierarchy;
   using Workspace = SubgoalHierarchyWorkspace;
-  static constexpr const char* kName = "Hierarchy";
-  static constexpr HierarchySearch kSearch = HierarchySearch::Hierarchy;
+  static constexpr HierarchySearch kSearch = kForced;
   static Result<Graph> build(const Grid& grid) { return Graph::build(grid, SubgoalHierarchySettings{kSearch}); }
+};
+struct HierarchyKind : ForcedSearchKind<HierarchySearch::Hierarchy> {
+  static constexpr const char* kName = "Hierarchy";
 };
 struct DistanceTableKind {
   using Graph = SubgoalHierarchy;
@@ -128,9 +132,13 @@ struct DistanceTableKind {
     return table.ok() ? std::move(table) : Graph::build(grid);
   }
 };
+// Two-level A* with landmark bounds (as many as fit).
+struct LandmarksKind : ForcedSearchKind<HierarchySearch::Landmarks> {
+  static constexpr const char* kName = "Landmarks";
+};
 template <class Kind>
 class SubgoalLevelsQuery : public ::testing::Test {};
-using Kinds = ::testing::Types<TwoLevelKind, HierarchyKind, DistanceTableKind>;
+using Kinds = ::testing::Types<TwoLevelKind, HierarchyKind, DistanceTableKind, LandmarksKind>;
 class KindName {
  public:
   template <class T>
