@@ -103,7 +103,7 @@ Status runViewerServer(WorldSession& session, const ServerSettings& settings,
     if (response.status == 414) message = "the request line is too long; the routes take short paths";
     answerError(response, response.status, message);
   });
-  server.set_exception_handler([](const httplib::Request&, httplib::Response& response, std::exception_ptr) {
+  server.set_exception_handler([](const httplib::Request&, httplib::Response& response, const std::exception_ptr&) {
     answerError(response, 500, "internal error while answering the request; the server goes on");
   });
 

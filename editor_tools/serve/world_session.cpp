@@ -244,7 +244,7 @@ Result<nlohmann::json> WorldSession::record(const nlohmann::json& request) {
   return nlohmann::json{{"recording", recording_}, {"frames", recordedFrames_.size()}};
 }
 
-void WorldSession::appendTrail(Npc& npc, const RobotPose& pose) {
+void WorldSession::appendTrail(Npc& npc, const RobotPose& pose) const {
   const std::size_t n = npc.trail.size();
   if (n >= 2 * kMaxTrailPoints) return;
   if (n >= 2 && portableHypot(pose.x - npc.trail[n - 2], pose.y - npc.trail[n - 1]) < kTrailSpacing) return;

@@ -108,7 +108,7 @@ class WorldSession {
   Result<Npc*> findNpc(const nlohmann::json& request);
   Result<Box*> findBox(const nlohmann::json& request);
   Status stepOnce();
-  void appendTrail(Npc& npc, const RobotPose& pose);
+  void appendTrail(Npc& npc, const RobotPose& pose) const;
   void recordFrame();
   nlohmann::json agentRows() const;
   nlohmann::json boxRows() const;
