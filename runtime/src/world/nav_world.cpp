@@ -768,11 +768,14 @@ double holdTolerance(const AgentSlot& agent) {
 /// cells of the planning grid. A Forward right after an SA turn stays that turn while the
 /// course misses and one more decision of the turn brings the course nearer the subgoal.
 Action holdCourse(const NavWorldState& w, const AgentSlot& agent, Action chosen, std::optional<Action> turnBefore) {
+  // A Forward after a Forward (most decisions) needs no course test.
+  const bool afterTurn = turnBefore && *turnBefore != Action::Forward;
+  if (chosen == Action::Forward && !afterTurn) return chosen;
   const std::optional<CoursePass> now = coursePass(agent, agent.pose);
   const bool onCourse = now && now->miss < holdTolerance(agent) &&
                         detail::segmentClear(currentPlanningGrid(w), {agent.pose.x, agent.pose.y}, now->closest);
   if (chosen != Action::Forward) return onCourse ? Action::Forward : chosen;
-  if (onCourse || !turnBefore || *turnBefore == Action::Forward) return chosen;
+  if (onCourse) return chosen;
   const RobotPose turned =
       stepPose(agent.pose, *turnBefore, w.def.fixedStepSeconds * agent.stepsPerDecision, agent.def.robot);
   const std::optional<CoursePass> after = coursePass(agent, turned);
