@@ -61,7 +61,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(Threads REQUIRED)
 sgrl_tool_part(serve LIBS sgrl::runtime nlohmann_json::nlohmann_json PkgConfig::CPP_HTTPLIB Threads::Threads
-  sgrl_tools_render)
+  sgrl_tools_import sgrl_tools_render)
 set(viewer_web_header "${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_web_files.h")
 set(viewer_web_files "${CMAKE_CURRENT_SOURCE_DIR}/serve/web/viewer.html" "${CMAKE_CURRENT_SOURCE_DIR}/serve/web/viewer.css"
   "${CMAKE_CURRENT_SOURCE_DIR}/serve/web/viewer.js")

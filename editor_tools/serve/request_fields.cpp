@@ -3,16 +3,9 @@
 #include <charconv>
 #include <cmath>
 
+#include "import/import_text.h"
+
 namespace sgrl::serve {
-namespace {
-
-std::string numberText(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
-}  // namespace
 
 Result<nlohmann::json> parseRequestObject(std::string_view body) {
   nlohmann::json parsed = nlohmann::json::parse(body, nullptr, /*allow_exceptions=*/false);
@@ -59,12 +52,14 @@ Result<Vec2> pointField(const nlohmann::json& object, const MapBounds& bounds) {
   if (!x) return x.error();
   const Result<double> y = finiteField(object, "y");
   if (!y) return y.error();
-  const std::string rectangle = "the map spans x " + numberText(bounds.min.x) + " to " + numberText(bounds.max.x) +
-                                ", y " + numberText(bounds.min.y) + " to " + numberText(bounds.max.y);
+  const std::string rectangle = "the map spans x " + tools::detail::formatNumber(bounds.min.x) + " to " +
+                                tools::detail::formatNumber(bounds.max.x) + ", y " +
+                                tools::detail::formatNumber(bounds.min.y) + " to " +
+                                tools::detail::formatNumber(bounds.max.y);
   if (*x < bounds.min.x || *x >= bounds.max.x)
-    return Error{"field 'x' is " + numberText(*x) + ", outside the map; " + rectangle};
+    return Error{"field 'x' is " + tools::detail::formatNumber(*x) + ", outside the map; " + rectangle};
   if (*y < bounds.min.y || *y >= bounds.max.y)
-    return Error{"field 'y' is " + numberText(*y) + ", outside the map; " + rectangle};
+    return Error{"field 'y' is " + tools::detail::formatNumber(*y) + ", outside the map; " + rectangle};
   return Vec2{*x, *y};
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "import/import_text.h"
 #include "serve/level_json.h"
 #include "serve/replay.h"
 #include "sgrl/portable_math.h"
@@ -20,12 +21,6 @@ constexpr std::size_t kMaxTrailPoints = 20000;
 constexpr std::size_t kMaxRecordedRows = 2'000'000;
 /// A trail point is added once the NPC moved this far from the last one (world units).
 constexpr double kTrailSpacing = 0.05;
-
-std::string numberText(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
 
 nlohmann::json pointJson(Vec2 p) { return nlohmann::json::array({compact(p.x), compact(p.y)}); }
 
@@ -77,7 +72,9 @@ Result<nlohmann::json> WorldSession::addAgent(const nlohmann::json& request) {
   AgentDef def = settings_.agent;
   def.pose = {at->x, at->y, 0.0};
   Result<AgentId> handle = world_.addAgent(def);
-  if (!handle) return Error{"no NPC at " + numberText(at->x) + "," + numberText(at->y) + ": " + handle.message()};
+  if (!handle)
+    return Error{"no NPC at " + tools::detail::formatNumber(at->x) + "," + tools::detail::formatNumber(at->y) + ": " +
+                 handle.message()};
   const std::int64_t id = nextId_++;
   Npc& npc = npcs_[id];
   npc.handle = *handle;
@@ -154,8 +151,9 @@ Result<nlohmann::json> WorldSession::addBox(const nlohmann::json& request) {
     const Result<double> side = finiteField(request, name);
     if (!side) return side.error();
     if (!(*side > 0.0) || *side > largest)
-      return Error{"field '" + std::string(name) + "' is " + numberText(*side) +
-                   "; expected a box side in world units, > 0 and at most the map's extent " + numberText(largest)};
+      return Error{"field '" + std::string(name) + "' is " + tools::detail::formatNumber(*side) +
+                   "; expected a box side in world units, > 0 and at most the map's extent " +
+                   tools::detail::formatNumber(largest)};
     (name[0] == 'w' ? half.x : half.y) = *side / 2.0;
   }
   if (static_cast<int>(boxes_.size()) >= settings_.maxObstacles)
@@ -211,7 +209,8 @@ Result<nlohmann::json> WorldSession::control(const nlohmann::json& request) {
     const Result<double> value = finiteField(request, "speed");
     if (!value) return value.error();
     if (*value < kMinSpeed || *value > kMaxSpeed)
-      return Error{"field 'speed' is " + numberText(*value) + "; expected 0.25 to 8 (times real time)"};
+      return Error{"field 'speed' is " + tools::detail::formatNumber(*value) +
+                   "; expected 0.25 to 8 (times real time)"};
     speed = *value;
   }
   if (*playing) playing_ = **playing;
